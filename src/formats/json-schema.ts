@@ -4,7 +4,7 @@
 import { z } from 'zod';
 import { creatureSchema } from './creature-schema.ts';
 import { gaitSchema } from './gait-schema.ts';
-import { CREATURE_FORMAT, GAIT_FORMAT } from './types.ts';
+import { CREATURE_FORMAT, GAIT_FORMAT, GAIT_FORMAT_EVENTS } from './types.ts';
 
 // URNs rather than web addresses: the app has no canonical host, and an $id that looks fetchable
 // but is not would mislead.
@@ -18,5 +18,5 @@ export function creatureJsonSchema(): Record<string, unknown> {
 }
 
 export function gaitJsonSchema(): Record<string, unknown> {
-  return withHeader(gaitSchema, 'urn:windup:gait:1', 'Windup gait', GAIT_FORMAT);
+  return withHeader(gaitSchema, 'urn:windup:gait:1', 'Windup gait', `${GAIT_FORMAT}" or "${GAIT_FORMAT_EVENTS}`);
 }

@@ -6,6 +6,9 @@ export type Vec2 = [number, number];
 
 export const CREATURE_FORMAT = 'windup-creature/1';
 export const GAIT_FORMAT = 'windup-gait/1';
+/** The gait format with sensor-driven transitions (`events`); files without events stay /1. */
+export const GAIT_FORMAT_EVENTS = 'windup-gait/2';
+export const GAIT_FORMATS = [GAIT_FORMAT, GAIT_FORMAT_EVENTS] as const;
 
 export interface GroundSpec {
   stiffness: number; // N/m per contact point, normal direction
@@ -90,14 +93,25 @@ export interface Provenance {
   [key: string]: unknown;
 }
 
+/** A state that ends on a ground contact's edge (paper §6, "transitions based upon sensory data"):
+ *  `touchdown` when the point goes from off to on the ground, `liftoff` from on to off. `contact`
+ *  is the index into the link's `contacts`; absent, any of the link's contacts will do. The
+ *  state's duration remains as a timeout: whichever comes first ends the state. */
+export interface TransitionEvent {
+  on: 'touchdown' | 'liftoff';
+  link: string;
+  contact?: number;
+}
+
 export interface GaitFile {
-  format: typeof GAIT_FORMAT;
+  format: (typeof GAIT_FORMATS)[number]; // windup-gait/2 exactly when `events` is present
   creature: string; // the creature's name
   creatureFile?: CreatureFile; // the creature embedded, for sharing
   description?: string;
   interpolation: Interpolation;
   poses: Record<string, number>[]; // actuated joint name → deg, one per state
-  durations: number[]; // s, one per pose
+  durations: number[]; // s, one per pose (the timeout of a state that ends on an event)
+  events?: (TransitionEvent | null)[]; // one per pose, null = timed; needs windup-gait/2
   provenance?: Provenance;
 }
 

@@ -1,7 +1,9 @@
 // The cyclic pose control graph (paper §2): a ring of n poses with timed transitions.
 // `hold` keeps state k's pose for its duration (step changes of the target); `linear` moves the
-// target from pose k towards pose k+1 over state k's duration. Open loop: time alone decides.
-import type { GaitFile } from '../formats/types.ts';
+// target from pose k towards pose k+1 over state k's duration. Open loop: time alone decides,
+// unless a state ends on a contact event (paper §6's sensor-driven transitions): then a touchdown
+// or lift-off of a named contact ends it, or its duration as a timeout, whichever comes first.
+import type { GaitFile, TransitionEvent } from '../formats/types.ts';
 import type { Model } from './model.ts';
 import type { State } from './state.ts';
 
@@ -12,14 +14,55 @@ export interface Controller {
   readonly nAct: number;
   readonly linear: boolean;
   readonly poses: Float64Array; // rad, (nState·nAct) pose k, actuated joint i at k·nAct + i
-  readonly durations: Float64Array; // s, (nState)
+  readonly durations: Float64Array; // s, (nState) the timeout of a state that ends on an event
+  readonly hasEvents: boolean; // false: the timed controller, untouched by any of the below
+  readonly eventKind: Uint8Array; // (nState) EVENT_NONE | EVENT_TOUCHDOWN | EVENT_LIFTOFF
+  readonly eventFirst: Int32Array; // (nState) first model contact index watched
+  readonly eventCount: Int32Array; // (nState) contacts watched (a link's contacts are consecutive)
 }
 
-/** Builds a controller from pose angles in radians (model.actNames order) and durations. */
-export function makeController(model: Model, poses: Float64Array, durations: Float64Array, linear: boolean): Controller {
+export const EVENT_NONE = 0;
+export const EVENT_TOUCHDOWN = 1;
+export const EVENT_LIFTOFF = 2;
+
+/** Builds a controller from pose angles in radians (model.actNames order), durations and, per
+ *  state, the event that ends it (null or absent: timed). Throws on an event naming a link or
+ *  contact the model lacks (files are validated first; this guards searches and tests). */
+export function makeController(model: Model, poses: Float64Array, durations: Float64Array, linear: boolean,
+  events?: readonly (TransitionEvent | null)[]): Controller {
   const nState = durations.length;
   if (poses.length !== nState * model.nAct) throw new Error('makeController: poses length must be nState·nAct');
-  return Object.freeze({ nState, nAct: model.nAct, linear, poses, durations });
+  const eventKind = new Uint8Array(nState), eventFirst = new Int32Array(nState), eventCount = new Int32Array(nState);
+  let hasEvents = false;
+  if (events) {
+    if (events.length !== nState) throw new Error('makeController: events length must be nState');
+    for (let k = 0; k < nState; k++) {
+      const ev = events[k];
+      if (!ev) continue;
+      const [first, count] = contactRange(model, ev);
+      eventKind[k] = ev.on === 'touchdown' ? EVENT_TOUCHDOWN : EVENT_LIFTOFF;
+      eventFirst[k] = first;
+      eventCount[k] = count;
+      hasEvents = true;
+    }
+  }
+  return Object.freeze({ nState, nAct: model.nAct, linear, poses, durations, hasEvents, eventKind, eventFirst, eventCount });
+}
+
+/** [first, count] of the model contacts an event watches: one contact, or all of the link's. */
+export function contactRange(model: Model, ev: TransitionEvent): [number, number] {
+  const b = model.linkBody.get(ev.link);
+  if (b === undefined) throw new Error(`event: no link named "${ev.link}"`);
+  let first = -1, count = 0;
+  for (let i = 0; i < model.nContact; i++) {
+    if (model.contactBody[i] !== b) continue;
+    if (first < 0) first = i;
+    count++;
+  }
+  if (count === 0) throw new Error(`event: link "${ev.link}" has no contacts`);
+  if (ev.contact === undefined) return [first, count];
+  if (!(ev.contact >= 0 && ev.contact < count)) throw new Error(`event: link "${ev.link}" has no contact ${ev.contact}`);
+  return [first + ev.contact, 1];
 }
 
 /**
@@ -27,10 +70,11 @@ export function makeController(model: Model, poses: Float64Array, durations: Flo
  * model.actNames order). Searches use this too, so that a gait they write to a file (in degrees)
  * compiles back to bit-identical radians and reproduces its recorded score exactly.
  */
-export function controllerFromDegrees(model: Model, posesDeg: ArrayLike<number>, durations: ArrayLike<number>, linear: boolean): Controller {
+export function controllerFromDegrees(model: Model, posesDeg: ArrayLike<number>, durations: ArrayLike<number>, linear: boolean,
+  events?: readonly (TransitionEvent | null)[]): Controller {
   const poses = new Float64Array(posesDeg.length);
   for (let i = 0; i < poses.length; i++) poses[i] = posesDeg[i] * DEG;
-  return makeController(model, poses, Float64Array.from(durations), linear);
+  return makeController(model, poses, Float64Array.from(durations), linear, events);
 }
 
 /** Compiles a validated gait file for a model (pose angles are degrees in files). */
@@ -40,7 +84,7 @@ export function compileGait(model: Model, gait: GaitFile): Controller {
   for (let k = 0; k < nState; k++) {
     for (let i = 0; i < model.nAct; i++) deg[k * model.nAct + i] = gait.poses[k][model.actNames[i]];
   }
-  return controllerFromDegrees(model, deg, gait.durations, gait.interpolation === 'linear');
+  return controllerFromDegrees(model, deg, gait.durations, gait.interpolation === 'linear', gait.events);
 }
 
 /** Writes the clamped desired angle of every actuated joint at the state's current time. */
@@ -63,8 +107,12 @@ export function updateTargets(m: Model, s: State, ctrl: Controller): void {
   }
 }
 
-/** Advances the controller clock by dt, moving round the ring when a state's time is up. */
+/** Advances the controller clock by dt, moving round the ring when a state's time is up or, for a
+ *  state that ends on an event, when its contact edge happened in this step. Runs after the step's
+ *  contacts were updated (step.ts: at the end of integrate), so the new state's targets apply
+ *  from the next step on. */
 export function advanceController(s: State, ctrl: Controller, dt: number): void {
+  if (ctrl.hasEvents && eventEdge(s, ctrl)) return;
   let t = s.ctrlTime + dt;
   let k = s.ctrlIndex;
   // A tolerance of a millionth of a step keeps durations that are whole multiples of dt exact
@@ -76,4 +124,28 @@ export function advanceController(s: State, ctrl: Controller, dt: number): void 
   }
   s.ctrlTime = t;
   s.ctrlIndex = k;
+}
+
+/** The event of the current state, checked against the previous step's contacts: on an edge the
+ *  next state is entered with its clock at 0 and true is returned. Edges of the step in which a
+ *  state was entered are not its own (they were compared before it began), so an event counts
+ *  only after entry. The contact copy is refreshed here, every step, whatever the state. */
+function eventEdge(s: State, ctrl: Controller): boolean {
+  const on = s.contactOn, prev = s.contactPrev;
+  const k = s.ctrlIndex;
+  const kind = ctrl.eventKind[k];
+  let fired = false;
+  if (kind !== EVENT_NONE && s.contactPrevStep === s.steps - 1) {
+    const end = ctrl.eventFirst[k] + ctrl.eventCount[k];
+    for (let i = ctrl.eventFirst[k]; i < end; i++) {
+      if (kind === EVENT_TOUCHDOWN ? prev[i] === 0 && on[i] === 1 : prev[i] === 1 && on[i] === 0) { fired = true; break; }
+    }
+  }
+  prev.set(on);
+  s.contactPrevStep = s.steps;
+  if (fired) {
+    s.ctrlIndex = k + 1 === ctrl.nState ? 0 : k + 1;
+    s.ctrlTime = 0;
+  }
+  return fired;
 }

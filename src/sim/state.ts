@@ -14,6 +14,11 @@ export interface State {
   // controller
   ctrlIndex: number; // current pose-graph state
   ctrlTime: number; // s since the state was entered
+  // Event transitions: the contacts as the controller last saw them, and the step count then. An
+  // edge counts only against the previous step's copy (steps − 1), so a reset, a start in contact
+  // or a controller swapped in mid-run never reads as a touchdown.
+  readonly contactPrev: Uint8Array; // (nContact)
+  contactPrevStep: number;
   readonly target: Float64Array; // rad, (nBody) clamped desired angle of actuated joints
   readonly torque: Float64Array; // N·m, (nBody) joint torque applied over the current step
 
@@ -58,7 +63,7 @@ export function createState(model: Model): State {
   const f = (k: number) => new Float64Array(k);
   const s: State = {
     t: 0, steps: 0, q: f(model.nDof), qd: f(model.nDof), qdd: f(model.nDof),
-    ctrlIndex: 0, ctrlTime: 0, target: f(n), torque: f(n),
+    ctrlIndex: 0, ctrlTime: 0, contactPrev: new Uint8Array(model.nContact), contactPrevStep: -1, target: f(n), torque: f(n),
     contactOn: new Uint8Array(model.nContact), contactAnchor: f(model.nContact),
     contactFx: f(model.nContact), contactFy: f(model.nContact),
     contactRx: f(model.nContact), contactRy: f(model.nContact),
@@ -79,6 +84,8 @@ export function resetState(model: Model, s: State): void {
   s.qdd.fill(0);
   s.ctrlIndex = 0;
   s.ctrlTime = 0;
+  s.contactPrev.fill(0);
+  s.contactPrevStep = -1;
   // Without a controller the actuators hold the initial pose (clamped to their ranges).
   for (let b = 0; b < model.nBody; b++) {
     const th = model.q0[2 + b];
@@ -102,6 +109,8 @@ export function copyState(from: State, to: State): void {
   to.qdd.set(from.qdd);
   to.ctrlIndex = from.ctrlIndex;
   to.ctrlTime = from.ctrlTime;
+  to.contactPrev.set(from.contactPrev);
+  to.contactPrevStep = from.contactPrevStep;
   to.target.set(from.target);
   to.torque.set(from.torque);
   to.contactOn.set(from.contactOn);

@@ -20,8 +20,12 @@ export function fitGait(creature: CreatureFile, gait: GaitFile | null): GaitFile
     }
     return out;
   });
-  const { creatureFile: _embedded, ...rest } = base;
-  return { ...rest, creature: creature.name, poses };
+  const { creatureFile: _embedded, events, ...rest } = base;
+  // An event on a link that lost its contacts becomes timed; with no events left the gait is /1 again.
+  const contacts = new Map(creature.links.map((l) => [l.name, (l.contacts ?? []).length]));
+  const kept = events?.map((ev) => (ev && (contacts.get(ev.link) ?? 0) > (ev.contact ?? 0) ? ev : null));
+  if (kept?.some((ev) => ev)) return { ...rest, format: 'windup-gait/2', creature: creature.name, poses, events: kept };
+  return { ...rest, format: 'windup-gait/1', creature: creature.name, poses };
 }
 
 /** A gait with its creature embedded, for files that must stand alone. */

@@ -88,7 +88,7 @@ describe('parseGait refuses bad files with messages naming the field', () => {
 
   it('refuses an unknown format version and a creature file given as a gait', () => {
     expect(errorsAfter((g) => { g.format = 'windup-gait/9'; })).toEqual([
-      'format: unknown format version "windup-gait/9" (this version of Windup reads "windup-gait/1")',
+      'format: unknown format version "windup-gait/9" (this version of Windup reads "windup-gait/1" or "windup-gait/2")',
     ]);
     expect(parseGait(LUXO)).toEqual({ ok: false, errors: ['format: "windup-creature/1" is a creature file, not a gait file'] });
   });
@@ -149,5 +149,44 @@ describe('parseGait refuses bad files with messages naming the field', () => {
       'creatureFile.format: unknown format version "windup-creature/2" (this version of Windup reads "windup-creature/1")',
     ]);
     expect(errorsAfter((g) => { g.creatureFile = 5; }, undefined)).toEqual(['creatureFile: must be an object']);
+  });
+});
+
+describe('event transitions in gait files (windup-gait/2)', () => {
+  const EV = { ...HOP, format: 'windup-gait/2', events: [null, { on: 'touchdown', link: 'base', contact: 1 }, { on: 'liftoff', link: 'base' }] };
+
+  it('loads and round-trips a /2 file byte-exactly, and a /1 file is unchanged by this version', () => {
+    const text = JSON.stringify(EV, null, 2) + '\n';
+    const r = parseGaitText(text, creature);
+    if (!r.ok) throw new Error(r.errors.join('\n'));
+    expect(serialiseGait(r.value)).toBe(text);
+    expect(r.value.events).toEqual(EV.events);
+    const old = JSON.stringify(HOP, null, 2) + '\n';
+    const r1 = parseGaitText(old, creature);
+    if (!r1.ok) throw new Error(r1.errors.join('\n'));
+    expect(serialiseGait(r1.value)).toBe(old);
+    expect('events' in r1.value).toBe(false);
+  });
+
+  it('refuses events in a /1 file and a /2 file without events, naming the field', () => {
+    expect(errorsAfter((g) => { g.events = EV.events; })).toEqual([
+      'events: needs "format": "windup-gait/2" (a "windup-gait/1" file has timed transitions only)',
+    ]);
+    expect(errorsAfter((g) => { g.format = 'windup-gait/2'; })).toEqual([
+      'format: "windup-gait/2" is for gaits with events; a timed gait is "windup-gait/1"',
+    ]);
+  });
+
+  it('refuses malformed events, unknown links and contact indices, and the wrong count', () => {
+    const bad = (events: unknown[], against: CreatureFile | undefined = creature) => errorsAfter((g) => { Object.assign(g, EV, { events }); }, against);
+    expect(bad([null, { on: 'landing', link: 'base' }, null])).toEqual(['events[1].on: must be one of "touchdown", "liftoff"']);
+    expect(bad([null, { on: 'touchdown', link: 'base', contact: 0.5 }, null])).toEqual(['events[1].contact: must be a whole number']);
+    expect(bad([null, { on: 'touchdown', link: 'base', foot: 1 }, null])).toEqual(['events[1].foot: unknown field']);
+    expect(bad([null, { on: 'touchdown', link: 'paw' }, null])).toEqual(['events[1].link: no link named "paw"']);
+    expect(bad([null, { on: 'touchdown', link: 'lower' }, null])).toEqual(['events[1].link: link "lower" has no contacts']);
+    expect(bad([null, { on: 'touchdown', link: 'base', contact: 2 }, null])).toEqual(['events[1].contact: link "base" has 2 contacts (0…1), not 2']);
+    expect(bad([null, null])).toEqual(['events: expected 3 entries (one per pose), got 2']);
+    // Without a creature, the links cannot be checked; the structure still is.
+    expect(parseGait({ ...EV, events: [null, { on: 'touchdown', link: 'paw' }, null] }).ok).toBe(true);
   });
 });

@@ -1,6 +1,6 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
-import { compile, compileGait, createState, step } from '../../src/sim/index.ts';
+import { compile, compileGait, copyState, createState, forward, hashState, integrate, runTrial, step, type Controller, type State } from '../../src/sim/index.ts';
 import type { CreatureFile, GaitFile } from '../../src/formats/types.ts';
 
 const DEG = Math.PI / 180;
@@ -45,5 +45,123 @@ describe('cyclic pose control graph', () => {
     for (let i = 0; i < 100 * 3500; i++) step(luxo, s, ctrl); // 100 cycles of 0.35 s
     expect(s.ctrlIndex).toBe(0);
     expect(Math.abs(s.ctrlTime)).toBeLessThan(1e-9);
+  });
+});
+
+// Sensor-driven transitions (issue 8 item 3). The physics below is whatever the simulator does
+// today: each check compares the controller with the contacts of the same run, not with figures.
+describe('event transitions', () => {
+  const luxoFile = JSON.parse(readFileSync('public/creatures/luxo.json', 'utf8')) as CreatureFile;
+  const hop = JSON.parse(readFileSync('public/gaits/luxo-hop.json', 'utf8')) as GaitFile;
+  const base0 = 0; // model contact index of the base's first contact (the root link comes first)
+
+  /** Steps a gait and records, per step, the state after the step and the base contacts' flags. */
+  function trace(g: GaitFile, n: number) {
+    const ctrl = compileGait(luxo, g);
+    const s = createState(luxo);
+    const index: number[] = [], on0: number[] = [], on1: number[] = [];
+    for (let i = 0; i < n; i++) {
+      step(luxo, s, ctrl);
+      index.push(s.ctrlIndex);
+      on0.push(s.contactOn[base0]);
+      on1.push(s.contactOn[base0 + 1]);
+    }
+    return { index, on0, on1, s };
+  }
+  const withEvents = (events: GaitFile['events']): GaitFile => ({ ...hop, format: 'windup-gait/2', events });
+
+  it('a state ending on touchdown switches in exactly the step its contact touches, after the state was entered', () => {
+    // State 1 (the crouch) ends when the base's first contact touches down, timeout 0.3 s.
+    const g = withEvents([null, { on: 'touchdown', link: 'base', contact: 0 }, null]);
+    g.durations = [0.12, 0.3, 0.12];
+    const { index, on0 } = trace(g, 8000);
+    let checked = 0;
+    for (let n = 1; n < index.length; n++) {
+      if (!(index[n - 1] === 0 && index[n] === 1)) continue;
+      // State 1 entered at step n: the first later off→on edge of contact 0 (or the timeout) ends it.
+      let edge = -1;
+      for (let j = n + 1; j < index.length && j <= n + 3000; j++) if (on0[j - 1] === 0 && on0[j] === 1) { edge = j; break; }
+      const leave = index.indexOf(2, n);
+      expect(edge).toBeGreaterThan(n);
+      expect(leave).toBe(edge);
+      checked++;
+    }
+    expect(checked).toBeGreaterThanOrEqual(2);
+  });
+
+  it('a lift-off of any contact of a link ends the state at the first edge of either', () => {
+    const g = withEvents([{ on: 'liftoff', link: 'base' }, null, null]);
+    const { index, on0, on1 } = trace(g, 6000);
+    let checked = 0;
+    for (let n = 1; n < index.length; n++) {
+      if (!(index[n - 1] === 2 && index[n] === 0)) continue;
+      let edge = -1;
+      for (let j = n + 1; j < index.length && j <= n + 1200; j++)
+        if ((on0[j - 1] === 1 && on0[j] === 0) || (on1[j - 1] === 1 && on1[j] === 0)) { edge = j; break; }
+      if (edge < 0) continue; // the timeout ended it; checked by the next test
+      expect(index.indexOf(1, n)).toBe(edge);
+      checked++;
+    }
+    expect(checked).toBeGreaterThanOrEqual(1);
+  });
+
+  it('the timeout fires when no event comes: an event that never happens gives the timed gait bit for bit', () => {
+    // The upper arm's tip (fragile) never touches the ground in this hop.
+    const never = withEvents([{ on: 'touchdown', link: 'upper' }, { on: 'touchdown', link: 'upper' }, null]);
+    const a = trace(never, 40000), b = trace(hop, 40000);
+    expect(a.on0.includes(1)).toBe(true);
+    expect(a.index).toEqual(b.index);
+    expect(hashState(a.s)).toBe(hashState(b.s));
+    const none = withEvents([null, null, null]);
+    expect(hashState(trace(none, 40000).s)).toBe(hashState(b.s));
+  });
+
+  it('is deterministic, and a copied state continues exactly as the original', () => {
+    const g = withEvents([{ on: 'liftoff', link: 'base' }, { on: 'touchdown', link: 'base', contact: 1 }, null]);
+    const ctrl = compileGait(luxo, g);
+    const r1 = runTrial(luxo, ctrl), r2 = runTrial(luxo, compileGait(luxo, g));
+    expect(r1).toEqual(r2);
+    const s = createState(luxo), t = createState(luxo);
+    for (let i = 0; i < 12345; i++) step(luxo, s, ctrl);
+    copyState(s, t);
+    for (let i = 0; i < 20000; i++) { step(luxo, s, ctrl); step(luxo, t, ctrl); }
+    expect(hashState(t)).toBe(hashState(s));
+    expect(t.ctrlIndex).toBe(s.ctrlIndex);
+  });
+
+  it('timed gaits are bit-identical to the controller before events (its clock re-implemented here)', () => {
+    // The timed controller as it was before event transitions: stepping with it must give the same
+    // 4-s trial, bit for bit, as the current controller (same physics, same commit).
+    function oldAdvance(s: State, ctrl: Controller, dt: number): void {
+      let t = s.ctrlTime + dt;
+      let k = s.ctrlIndex;
+      while (t >= ctrl.durations[k] - dt * 1e-6) {
+        t -= ctrl.durations[k];
+        k = k + 1 === ctrl.nState ? 0 : k + 1;
+        if (t < 0) t = 0;
+      }
+      s.ctrlTime = t;
+      s.ctrlIndex = k;
+    }
+    for (const [creature, gaitName] of [['luxo', 'luxo-hop'], ['bounder', 'bounder-bound'], ['cheetah', 'cheetah-bound']]) {
+      const m = compile(JSON.parse(readFileSync(`public/creatures/${creature}.json`, 'utf8')) as CreatureFile);
+      const ctrl = compileGait(m, JSON.parse(readFileSync(`public/gaits/${gaitName}.json`, 'utf8')) as GaitFile);
+      const a = createState(m), b = createState(m);
+      const n = Math.round(4 / m.dt);
+      for (let i = 0; i < n; i++) {
+        step(m, a, ctrl);
+        forward(m, b, ctrl, m.dt);
+        integrate(m, b, null, m.dt);
+        oldAdvance(b, ctrl, m.dt);
+      }
+      expect(hashState(a), gaitName).toBe(hashState(b));
+    }
+  });
+
+  it('refuses an event naming a link without contacts or a contact the link lacks', () => {
+    const c = structuredClone(luxoFile);
+    const m = compile(c);
+    expect(() => compileGait(m, withEvents([{ on: 'touchdown', link: 'nope' }, null, null]))).toThrow(/no link named "nope"/);
+    expect(() => compileGait(m, withEvents([{ on: 'touchdown', link: 'base', contact: 2 }, null, null]))).toThrow(/no contact 2/);
   });
 });
