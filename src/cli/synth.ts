@@ -14,11 +14,13 @@ import { progressLine } from './progress.ts';
 export const SYNTH_USAGE = `usage: windup synth --creature FILE [--seed N] [--random N] [--keep K] [--trials N]
          [--strategy ${STRATEGIES.join('|')}] [--changes K] [--delta F] [--t0 T] [--sigma F] [--lambda L]
          [--restarts R] [--poses N] [--duration-per-pose S] [--timing fixed|period|durations] [--interpolation hold|linear]
+         [--transitions timed|events]
          [--metric distance|distance-per-effort] [--fall-guard on|off] [--max-turn DEG] [--robust N]
          [--trial-duration S] [--dt S] [--workers W] [--out GAIT]
 Defaults: seed 1, random 100, keep 5, trials 500, strategy random-delta, changes 1, delta 0.5 (of each range),
 t0 0.05 (score units), sigma 0.2, lambda 4, restarts 1, poses 4 (Luxo 3), duration-per-pose 0.08 s (Luxo 0.12),
-timing fixed, hold, metric distance, fall guard off, robust 1 (nominal start only), trial 4 s, the creature's dt,
+timing fixed, hold, transitions timed (events: each state may also end on a foot's touchdown or lift-off,
+the durations being timeouts; docs/events.md), metric distance, fall guard off, robust 1 (nominal start only), trial 4 s, the creature's dt,
 one worker per core.`;
 
 const FLAGS = {
@@ -26,6 +28,7 @@ const FLAGS = {
   trials: { value: 'N' }, strategy: { value: 'S' }, changes: { value: 'K' }, delta: { value: 'F' }, t0: { value: 'T' },
   sigma: { value: 'F' }, lambda: { value: 'L' }, restarts: { value: 'R' }, poses: { value: 'N' },
   'duration-per-pose': { value: 'S' }, timing: { value: 'fixed|period|durations' }, interpolation: { value: 'hold|linear' },
+  transitions: { value: 'timed|events' },
   metric: { value: 'distance|distance-per-effort' }, 'fall-guard': { value: 'on|off' }, 'max-turn': { value: 'DEG' },
   robust: { value: 'N' }, 'trial-duration': { value: 'S' }, dt: { value: 'S' }, workers: { value: 'W' }, out: { value: 'GAIT' },
 };
@@ -59,6 +62,7 @@ export function parseSynthFlags(argv: readonly string[]): { creature: CreatureFi
   if (f.restarts) s.restarts = positiveInteger('restarts', f.restarts);
   if (f['duration-per-pose']) s.space.duration = positiveNumber('duration-per-pose', f['duration-per-pose'], 10);
   if (f.timing) s.space.timing = oneOf('timing', f.timing, ['fixed', 'period', 'durations'] as const);
+  if (f.transitions) s.space.transitions = oneOf('transitions', f.transitions, ['timed', 'events'] as const);
   if (f.interpolation) s.space.interpolation = oneOf('interpolation', f.interpolation, ['hold', 'linear'] as const);
   if (f.metric) s.trial.metric = oneOf('metric', f.metric, ['distance', 'distance-per-effort'] as const);
   if (f['fall-guard']) s.trial.fallGuard = oneOf('fall-guard', f['fall-guard'], ['on', 'off'] as const) === 'on';

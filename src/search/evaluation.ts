@@ -61,8 +61,8 @@ export class Evaluation {
 
   /** The trial of x from the nominal start, or from perturbed start `start` (0-based). */
   trial(x: ArrayLike<number>, start: number | null = null, dt?: number): TrialResult {
-    const { posesDeg, durations } = decode(this.space, x);
-    const ctrl = controllerFromDegrees(this.model, posesDeg, durations, this.job.space.interpolation === 'linear');
+    const { posesDeg, durations, events } = decode(this.space, x);
+    const ctrl = controllerFromDegrees(this.model, posesDeg, durations, this.job.space.interpolation === 'linear', events);
     const t = this.job.trial;
     const robust = t.robust;
     return runTrial(this.model, ctrl, {
