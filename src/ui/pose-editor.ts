@@ -1,12 +1,16 @@
 // The pose-graph editor: the ring (pose-graph.ts), the selected state's joint angles as sliders
-// and number fields bounded by each joint's range, its duration, add / remove / reorder states,
-// hold / linear and the period T (which scales every duration). All edits go through the store.
-import type { CreatureFile } from '../formats/types.ts';
+// and number fields bounded by each joint's range, its duration, how it ends (timed, or on a
+// contact event with the duration as timeout), add / remove / reorder states, hold / linear and
+// the period T (which scales every duration). All edits go through the store. Typed numbers are
+// clamped (the field and slider then show what was applied) and empty ones refused (editor-input.ts).
+import type { CreatureFile, GaitFile } from '../formats/types.ts';
 import { h } from './dom.ts';
+import { durationLimits, eventFromKey, eventKey, eventLabel, eventOptions, parseField, scaleDurations, setEvent, setEvents } from './editor-input.ts';
 import { drawPoseGraph } from './pose-graph.ts';
 import type { Store } from './store.ts';
 
 const round = (v: number, d = 3) => Math.round(v * 10 ** d) / 10 ** d;
+const ms = (s: number) => String(round(s * 1000, 3));
 
 export class PoseEditor {
   selected = 0;
@@ -17,7 +21,11 @@ export class PoseEditor {
   private readonly duration: HTMLInputElement;
   private readonly title: HTMLHeadingElement;
   private readonly remove: HTMLButtonElement;
+  private readonly end: HTMLSelectElement;
+  private readonly durationLabel: HTMLSpanElement;
+  private readonly message: HTMLParagraphElement;
   private jointKey = '';
+  private endKey = '';
 
   constructor(root: HTMLElement, private readonly store: Store, private readonly onSelect: (k: number) => void) {
     this.svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
@@ -28,7 +36,10 @@ export class PoseEditor {
     this.interp = h('select', { id: 'interpolation', 'aria-label': 'Interpolation between poses' },
       h('option', { value: 'hold', text: 'hold' }), h('option', { value: 'linear', text: 'linear' }));
     this.period = h('input', { id: 'period', type: 'number', min: 10, max: 10000, step: 10, 'aria-label': 'Period T in ms' });
-    this.duration = h('input', { id: 'state-duration', type: 'number', min: 1, max: 5000, step: 5, 'aria-label': 'Selected state duration in ms' });
+    this.duration = h('input', { id: 'state-duration', type: 'number', min: 1, max: 10000, step: 5, 'aria-label': 'Selected state duration in ms' });
+    this.end = h('select', { id: 'state-end', 'aria-label': 'How the selected state ends' });
+    this.durationLabel = h('span', { text: 'Duration (ms)' });
+    this.message = h('p', { class: 'editor-message', role: 'status', 'aria-live': 'polite', 'data-testid': 'editor-message' });
     const btn = (text: string, label: string, fn: () => void) => {
       const b = h('button', { type: 'button', 'aria-label': label, title: label, text });
       b.addEventListener('click', fn);
@@ -47,22 +58,36 @@ export class PoseEditor {
         btn('◀', 'Move the selected state earlier', () => this.move(-1)),
         btn('▶', 'Move the selected state later', () => this.move(1))),
       this.title,
-      h('label', { class: 'field' }, h('span', { text: 'Duration (ms)' }), this.duration),
+      h('div', { class: 'row' },
+        h('label', { class: 'field' }, this.durationLabel, this.duration),
+        h('label', { class: 'field' }, h('span', { text: 'Ends' }), this.end)),
+      this.message,
       this.joints);
     root.append(h('div', { class: 'pose-editor' }, this.svg, side));
 
     this.interp.addEventListener('change', () => store.edit('interpolation', (d) => (d.gait.interpolation = this.interp.value as 'hold' | 'linear')));
     this.period.addEventListener('change', () => {
-      const T = Number(this.period.value) / 1000;
-      const old = store.doc.gait.durations.reduce((a, b) => a + b, 0);
-      if (!(T > 0) || !(old > 0)) return this.update();
-      store.edit('period', (d) => (d.gait.durations = d.gait.durations.map((x) => round((x * T) / old, 6))));
+      const limits = durationLimits(store.doc.creature);
+      const n = store.doc.gait.durations.length;
+      const p = parseField(this.period.value, limits[0] * n * 1000, limits[1] * n * 1000);
+      if (!p.ok) return this.refuse(this.period, 'Period T: enter a number of milliseconds', String(round(store.doc.gait.durations.reduce((a, b) => a + b, 0) * 1000, 2)));
+      const scaled = scaleDurations(store.doc.gait.durations, p.value / 1000, limits);
+      if (scaled.durations.some((x, k) => x !== store.doc.gait.durations[k])) store.edit('period', (d) => (d.gait.durations = scaled.durations));
+      this.period.value = String(round(scaled.durations.reduce((a, b) => a + b, 0) * 1000, 2));
+      this.say(p.clamped || scaled.clamped ? `Period T set to ${this.period.value} ms: each state lasts ${ms(limits[0])}…${ms(limits[1])} ms` : '');
     });
     this.duration.addEventListener('change', () => {
-      const v = Number(this.duration.value) / 1000;
-      if (!(v > 0)) return this.update();
-      const k = this.selected;
-      store.edit('duration', (d) => (d.gait.durations[k] = v));
+      const [lo, hi] = durationLimits(store.doc.creature);
+      const p = parseField(this.duration.value, lo * 1000, hi * 1000);
+      if (!p.ok) return this.refuse(this.duration, 'Duration: enter a number of milliseconds', String(round(store.doc.gait.durations[this.selected] * 1000, 2)));
+      const v = round(p.value / 1000, 9), k = this.selected;
+      if (store.doc.gait.durations[k] !== v) store.edit('duration', (d) => (d.gait.durations[k] = v));
+      this.duration.value = String(round(v * 1000, 2));
+      this.say(p.clamped ? `Duration set to ${this.duration.value} ms (allowed ${ms(lo)}…${ms(hi)} ms: at least 10 time steps, at most 10 s)` : '');
+    });
+    this.end.addEventListener('change', () => {
+      const k = this.selected, ev = eventFromKey(this.end.value);
+      store.edit('state end', (d) => setEvent(d.gait, k, ev));
     });
     store.subscribe(() => this.update());
     this.update();
@@ -70,8 +95,19 @@ export class PoseEditor {
 
   select(k: number): void {
     this.selected = Math.max(0, Math.min(k, this.store.doc.gait.poses.length - 1));
+    this.say('');
     this.update();
     this.onSelect(this.selected);
+  }
+
+  /** A field that was refused gets its value back and a short message. */
+  private refuse(field: HTMLInputElement, message: string, kept: string): void {
+    field.value = kept;
+    this.say(`${message}; kept ${kept}.`);
+  }
+
+  private say(text: string): void {
+    this.message.textContent = text;
   }
 
   private addState(): void {
@@ -79,6 +115,7 @@ export class PoseEditor {
     this.store.edit('add state', (d) => {
       d.gait.poses.splice(k + 1, 0, { ...d.gait.poses[k] });
       d.gait.durations.splice(k + 1, 0, d.gait.durations[k]);
+      if (d.gait.events) { const ev = [...d.gait.events]; ev.splice(k + 1, 0, ev[k]); setEvents(d.gait, ev); }
     });
     this.select(k + 1);
   }
@@ -89,6 +126,7 @@ export class PoseEditor {
     this.store.edit('remove state', (d) => {
       d.gait.poses.splice(k, 1);
       d.gait.durations.splice(k, 1);
+      if (d.gait.events) { const ev = [...d.gait.events]; ev.splice(k, 1); setEvents(d.gait, ev); }
     });
     this.select(Math.min(k, this.store.doc.gait.poses.length - 1));
   }
@@ -99,6 +137,7 @@ export class PoseEditor {
     this.store.edit('reorder states', (d) => {
       [d.gait.poses[k], d.gait.poses[j]] = [d.gait.poses[j], d.gait.poses[k]];
       [d.gait.durations[k], d.gait.durations[j]] = [d.gait.durations[j], d.gait.durations[k]];
+      if (d.gait.events) [d.gait.events[k], d.gait.events[j]] = [d.gait.events[j], d.gait.events[k]];
     });
     this.select(j);
   }
@@ -114,7 +153,29 @@ export class PoseEditor {
     if (document.activeElement !== this.duration) this.duration.value = String(round(gait.durations[k] * 1000, 2));
     this.title.textContent = `State ${k + 1} of ${gait.poses.length}`;
     this.remove.disabled = gait.poses.length <= 1;
+    const [lo, hi] = durationLimits(creature);
+    this.duration.min = String(round(lo * 1000, 3));
+    this.duration.max = String(hi * 1000);
+    this.updateEnd(creature, gait, k);
     this.updateJoints(creature, k);
+  }
+
+  private updateEnd(creature: CreatureFile, gait: GaitFile, k: number): void {
+    const groups = eventOptions(creature);
+    const key = groups.map((g) => g.events.map(eventKey).join(',')).join(';');
+    if (key !== this.endKey) {
+      this.endKey = key;
+      this.end.replaceChildren(h('option', { value: '', text: 'timed: after its duration' }),
+        ...groups.map((g) => {
+          const og = h('optgroup', { label: g.group });
+          og.append(...g.events.map((ev) => h('option', { value: eventKey(ev), text: eventLabel(ev) })));
+          return og;
+        }));
+    }
+    const ev = gait.events?.[k] ?? null;
+    this.end.value = eventKey(ev);
+    this.durationLabel.textContent = ev ? 'Timeout (ms)' : 'Duration (ms)';
+    this.duration.setAttribute('aria-label', ev ? 'Selected state timeout in ms' : 'Selected state duration in ms');
   }
 
   private updateJoints(creature: CreatureFile, k: number): void {
@@ -129,7 +190,7 @@ export class PoseEditor {
       const name = (row as HTMLElement).dataset.joint!;
       const [slider, num] = row.querySelectorAll('input');
       const v = String(round(pose[name], 3));
-      if (slider.value !== v && document.activeElement !== num) slider.value = v;
+      if (slider.value !== v) slider.value = v;
       if (document.activeElement !== num) num.value = v;
     }
   }
@@ -139,10 +200,14 @@ export class PoseEditor {
     const slider = h('input', { type: 'range', id, min, max, step: 0.5, 'data-testid': 'joint-slider', 'aria-label': `${name} angle (deg)` });
     const num = h('input', { type: 'number', min, max, step: 0.5, 'aria-label': `${name} angle in degrees` });
     const set = (raw: string, merge: boolean) => {
-      const v = Math.min(max, Math.max(min, Number(raw)));
-      if (!Number.isFinite(v)) return;
-      const k = this.selected;
-      this.store.edit(`${name} angle`, (d) => (d.gait.poses[k][name] = v), merge ? `angle:${k}:${name}` : undefined);
+      const p = parseField(raw, min, max);
+      if (!p.ok) return this.refuse(num, `${name}: enter a number of degrees`, String(round(this.store.doc.gait.poses[this.selected][name], 3)));
+      const k = this.selected, v = p.value;
+      if (this.store.doc.gait.poses[k][name] !== v)
+        this.store.edit(`${name} angle`, (d) => (d.gait.poses[k][name] = v), merge ? `angle:${k}:${name}` : undefined);
+      // The field and the slider show what was applied, also while the field has the focus.
+      num.value = slider.value = String(round(v, 3));
+      this.say(p.clamped ? `${name} set to ${num.value}° (its range is ${min}…${max}°)` : '');
     };
     slider.addEventListener('input', () => set(slider.value, true));
     num.addEventListener('change', () => set(num.value, false));

@@ -1,9 +1,14 @@
 // The cyclic pose control graph drawn with d3: the states on a ring, an arrow from each state to
 // the next labelled with its duration, the selected state highlighted. Click a state to select it.
+// An arc that ends on a contact event is dashed in the event colour, labelled with the event
+// (↓ touchdown, ↑ lift-off, the link) and its timeout (≤ 120 ms).
 import * as d3 from 'd3';
 import type { GaitFile } from '../formats/types.ts';
+import { eventKey, eventLabel, eventShort } from './editor-input.ts';
 
 const SIZE = 220, R = 78, NODE = 17;
+const EVENT_COLOUR = '#b4532a';
+const ms = (s: number) => (s * 1000).toFixed(0);
 
 export function drawPoseGraph(svgEl: SVGSVGElement, gait: GaitFile, selected: number, onSelect: (k: number) => void): void {
   const svg = d3.select(svgEl).attr('viewBox', `0 0 ${SIZE} ${SIZE}`);
@@ -20,10 +25,14 @@ export function drawPoseGraph(svgEl: SVGSVGElement, gait: GaitFile, selected: nu
     defs.append('marker').attr('id', 'pg-arrow').attr('viewBox', '0 0 10 10').attr('refX', 9).attr('refY', 5)
       .attr('markerWidth', 7).attr('markerHeight', 7).attr('orient', 'auto-start-reverse')
       .append('path').attr('d', 'M0,0L10,5L0,10z').attr('fill', '#6b7382');
+    defs.append('marker').attr('id', 'pg-arrow-event').attr('viewBox', '0 0 10 10').attr('refX', 9).attr('refY', 5)
+      .attr('markerWidth', 7).attr('markerHeight', 7).attr('orient', 'auto-start-reverse')
+      .append('path').attr('d', 'M0,0L10,5L0,10z').attr('fill', EVENT_COLOUR);
   }
-  const arcs = d3.range(n).map((k) => ({ k, from: at(k), to: at((k + 1) % n), d: gait.durations[k] }));
+  const arcs = d3.range(n).map((k) => ({ k, from: at(k), to: at((k + 1) % n), d: gait.durations[k], ev: gait.events?.[k] ?? null }));
   svg.selectAll<SVGGElement, (typeof arcs)[number]>('g.arc').data(arcs).join((enter) => {
-    const g = enter.append('g').attr('class', 'arc');
+    const g = enter.append('g').attr('class', 'arc').attr('data-testid', 'pose-arc');
+    g.append('title');
     g.append('path');
     g.append('text');
     return g;
@@ -35,11 +44,22 @@ export function drawPoseGraph(svgEl: SVGSVGElement, gait: GaitFile, selected: nu
     const path = n === 1
       ? `M${cx + NODE},${cy - R} a 22 22 0 1 1 ${-2 * NODE} 0`
       : `M${p0[0]},${p0[1]} A ${R} ${R} 0 0 1 ${p1[0]},${p1[1]}`;
-    g.select('path').attr('d', path).attr('fill', 'none').attr('stroke', '#6b7382').attr('stroke-width', 1.5).attr('marker-end', 'url(#pg-arrow)');
+    const ev = d.ev;
+    g.attr('data-event', ev ? eventKey(ev) : 'timed').classed('event', ev !== null);
+    g.select('title').text(`State ${d.k + 1} ends ${ev ? `on ${eventLabel(ev)}, or after ${ms(d.d)} ms` : `after ${ms(d.d)} ms`}`);
+    g.select('path').attr('d', path).attr('fill', 'none').attr('stroke', ev ? EVENT_COLOUR : '#6b7382').attr('stroke-width', ev ? 2 : 1.5)
+      .attr('stroke-dasharray', ev ? '4 2.5' : null).attr('marker-end', ev ? 'url(#pg-arrow-event)' : 'url(#pg-arrow)');
     const mid = d.from.a + Math.PI / n;
     const lr = n === 1 ? R + 34 : R + 18;
-    g.select('text').attr('x', cx + lr * Math.cos(mid)).attr('y', cy + lr * Math.sin(mid) + 4)
-      .attr('text-anchor', 'middle').attr('class', 'pg-duration').text(`${(d.d * 1000).toFixed(0)} ms`);
+    const x = cx + lr * Math.cos(mid), y = cy + lr * Math.sin(mid) + 4;
+    const text = g.select('text').attr('x', x).attr('y', ev ? y - 5 : y).attr('text-anchor', 'middle').attr('class', 'pg-duration');
+    text.selectAll('tspan').remove();
+    text.text(null);
+    if (!ev) text.text(`${ms(d.d)} ms`);
+    else {
+      text.append('tspan').attr('x', x).attr('class', 'pg-event').text(eventShort(ev));
+      text.append('tspan').attr('x', x).attr('dy', 11).text(`≤${ms(d.d)} ms`);
+    }
   });
   const nodes = d3.range(n).map((k) => ({ k, ...at(k) }));
   svg.selectAll<SVGGElement, (typeof nodes)[number]>('g.state').data(nodes).join((enter) => {
