@@ -13,15 +13,18 @@ import { parseFlags, positiveInteger, positiveNumber } from './args.ts';
 import { UserError } from './errors.ts';
 import { loadCreature } from './simulate.ts';
 import { progressLine } from './progress.ts';
+import { TRANSITIONS_USAGE, transitionsCommand } from './experiment-transitions.ts';
 
 export const EXPERIMENT_USAGE = `usage: windup experiment fig6|fig7 [--out DIR] [--workers W] [--seed N] [--dt S] [--extras on|off] [--runs R] [--trials N] [--creature FILE]
 Defaults: --out docs/experiments, one worker per core, seed 1, dt 2e-4 s (each run's final best is re-scored at dt/4
 and the agreement reported), the optimisers beyond the paper as extra lines, the paper's runs and trials
-(fig6: 6 × 500, fig7: 12 × 500), the bounder.`;
+(fig6: 6 × 500, fig7: 12 × 500), the bounder.
+${TRANSITIONS_USAGE}`;
 
 export async function experimentCommand(argv: readonly string[]): Promise<string> {
   const [name, ...rest] = argv;
-  if (name !== 'fig6' && name !== 'fig7') throw new UserError(`experiment: expected fig6 or fig7 (got ${name === undefined ? 'nothing' : `"${name}"`})`);
+  if (name === 'transitions') return transitionsCommand(rest);
+  if (name !== 'fig6' && name !== 'fig7') throw new UserError(`experiment: expected fig6, fig7 or transitions (got ${name === undefined ? 'nothing' : `"${name}"`})`);
   const f = parseFlags(rest, {
     out: { value: 'DIR' }, workers: { value: 'W' }, seed: { value: 'N' }, dt: { value: 'S' }, extras: { value: 'on|off' },
     runs: { value: 'R' }, trials: { value: 'N' }, creature: { value: 'FILE' },
