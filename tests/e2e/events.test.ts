@@ -42,7 +42,7 @@ describe('event transitions in the editor', () => {
       expect(await page.locator('label:has(#state-duration) span').textContent()).toBe('Timeout (ms)');
       // The app's score is the Node simulator's for the same document (the worker runs the same code).
       expect(Number(s2)).not.toBe(Number(s1));
-      await page.locator('.pose-editor').screenshot({ path: SCREENSHOTS + 'events-editor.png' });
+      await page.locator('.pose-editor').screenshot({ path: SCREENSHOTS + 'app-events.png' });
 
       // The share link carries the event; a fresh context opens the same document and score.
       await page.waitForFunction(() => /#w1\./.test(document.querySelector('[data-testid="share-link"]')!.getAttribute('href') ?? ''));
@@ -136,7 +136,7 @@ describe('editor number fields (bugs 4, 5, 6)', () => {
       expect((await doc(page)).gait.durations).toEqual([0.001, 0.001, 0.001]);
       expect(await period.inputValue()).toBe('3');
       expect(await page.getByTestId('pose-arc').nth(0).locator('text').textContent()).toBe('1 ms');
-      await page.locator('.pose-editor').screenshot({ path: SCREENSHOTS + 'events-durations.png' });
+      await page.locator('.pose-editor').screenshot({ path: SCREENSHOTS + 'app-editor-limits.png' });
       expect(app.problems).toEqual([]);
     } finally {
       await app.close();
