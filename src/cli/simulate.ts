@@ -9,7 +9,7 @@ import { UserError } from './errors.ts';
 export const SIMULATE_USAGE = `usage: windup simulate --creature FILE --gait FILE [--duration S] [--dt S] [--trace FILE.csv] [--trace-every K]
 
   --creature FILE    creature file (windup-creature/1)
-  --gait FILE        gait file (windup-gait/1), validated against the creature
+  --gait FILE        gait file (windup-gait/1, or /2 with events), validated against the creature
   --duration S       trial length in seconds, > 0 and ≤ 3600 (default 4)
   --dt S             time step in seconds, > 0 and ≤ 0.01 (default: the creature's simulation.dt)
   --trace FILE.csv   write the trace CSV (columns: docs/cli.md)

@@ -164,12 +164,13 @@ export function fromGaitFile(space: Space, gait: GaitFile): Float64Array {
   if (space.spec.timing === 'period') x[nPose] = gait.durations.reduce((a, b) => a + b, 0);
   else if (space.spec.timing === 'durations') gait.durations.forEach((d, k) => (x[nPose + k] = d));
   if (space.eventChoices.length > 0) {
-    // An event the space does not offer (another contact) starts as timed; the centre of the
+    // An event on one contact of a foot starts as the same event on any of that foot's contacts;
+    // an event the space does not offer at all (not a foot) starts as timed. The centre of the
     // choice's unit interval keeps it away from the floor's edges.
     const first = space.size - space.spec.nState;
     for (let k = 0; k < space.spec.nState; k++) {
       const ev = gait.events?.[k] ?? null;
-      const i = ev ? space.eventChoices.findIndex((c) => c !== null && c.on === ev.on && c.link === ev.link && ev.contact === undefined) : 0;
+      const i = ev ? space.eventChoices.findIndex((c) => c !== null && c.on === ev.on && c.link === ev.link) : 0;
       x[first + k] = Math.max(0, i) + 0.5;
     }
   }

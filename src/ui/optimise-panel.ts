@@ -123,7 +123,8 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
     let timing = f.timing.input.value as Timing;
     if (fromEditor && timing === 'fixed' && !evenly) timing = 'durations'; // keep the editor's timing reachable
     const space = fromEditor
-      ? { nState: g.poses.length, interpolation: g.interpolation, duration: g.durations.reduce((a, b) => a + b, 0) / g.durations.length, timing }
+      ? { nState: g.poses.length, interpolation: g.interpolation, duration: g.durations.reduce((a, b) => a + b, 0) / g.durations.length, timing,
+        ...(g.events ? { transitions: 'events' as const } : {}) } // an event gait is improved as one (docs/events.md)
       : { nState: value(f.states), interpolation: f.interp.input.value as 'hold' | 'linear', duration: value(f.duration) / 1000, timing };
     const s: SynthSettings = defaultSettings(creature, {
       seed: value(f.seed), random: value(f.random), keep: value(f.keep), trials: value(f.trials),

@@ -4,6 +4,7 @@ import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { openApp, SCREENSHOTS, score } from './helpers.ts';
 import { useServedApp } from './served-app.ts';
+import { scoreGait } from '../../src/ui/trial-score.ts';
 
 const env = useServedApp();
 
@@ -40,8 +41,9 @@ describe('event transitions in the editor', () => {
       expect(await arc.locator('text').textContent()).toBe('↓base#0≤300 ms');
       expect(await arc.locator('title').textContent()).toBe('State 2 ends on touchdown of base contact 0, or after 300 ms');
       expect(await page.locator('label:has(#state-duration) span').textContent()).toBe('Timeout (ms)');
-      // The app's score is the Node simulator's for the same document (the worker runs the same code).
+      // The app's score (in its Web Worker) is the Node simulator's for the same document.
       expect(Number(s2)).not.toBe(Number(s1));
+      expect(s2).toBe(scoreGait(d.creature, d.gait).distance.toFixed(3));
       await page.locator('.pose-editor').screenshot({ path: SCREENSHOTS + 'app-events.png' });
 
       // The share link carries the event; a fresh context opens the same document and score.
