@@ -34,8 +34,11 @@ export function largestLyapunov(m: Model, ctrl: Controller, cycles: number, tran
   for (let k = 0; k < transient; k++) runCycle(a);
   copyState(a, b);
   b.q[1] += d0; // nudge the root's height
-  let sum = 0, counted = 0;
+  // Elapsed time is measured, not assumed: a cycle of an event-driven gait (states that end on a
+  // touchdown) is shorter than the sum of its timeouts.
+  let sum = 0, counted = 0, elapsed = 0;
   for (let k = 0; k < cycles; k++) {
+    const t0 = a.t;
     runCycle(a, b);
     let d2 = 0;
     for (let i = 1; i < m.nDof; i++) d2 += (b.q[i] - a.q[i]) ** 2;
@@ -44,6 +47,7 @@ export function largestLyapunov(m: Model, ctrl: Controller, cycles: number, tran
     if (!(d > 0) || !Number.isFinite(d)) break;
     sum += log(d / d0);
     counted++;
+    elapsed += a.t - t0;
     // Pull the companion back to distance d₀ along the current separation.
     const f = d0 / d;
     const q = Float64Array.from(a.q), qd = Float64Array.from(a.qd);
@@ -53,5 +57,5 @@ export function largestLyapunov(m: Model, ctrl: Controller, cycles: number, tran
     b.q.set(q);
     b.qd.set(qd);
   }
-  return { perSecond: counted ? sum / (counted * period) : NaN, perCycle: counted ? sum / counted : NaN, cycles: counted };
+  return { perSecond: counted ? sum / elapsed : NaN, perCycle: counted ? sum / counted : NaN, cycles: counted };
 }
