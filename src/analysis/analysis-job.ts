@@ -1,16 +1,19 @@
 // The analysis work that runs in workers: one task is one parameter value — a bifurcation column
-// or a sweep row. The job (files, path, options) is sent once per worker.
+// or a sweep row — or one piece of a trust verdict (its task index). The job is sent once per worker.
 import { bifurcationColumn, type BifurcationColumn, type BifurcationOptions } from './bifurcation.ts';
 import type { Files } from './parameter-path.ts';
 import { sweepRow, type SweepOptions, type SweepRow } from './sweep.ts';
+import { failedTrustPart, trustRunner, type TrustOptions, type TrustPart } from './trust.ts';
 
 export type AnalysisJob =
   | { kind: 'bifurcation'; files: Files; path: string; options: BifurcationOptions }
-  | { kind: 'sweep'; files: Files; path: string; options: SweepOptions };
+  | { kind: 'sweep'; files: Files; path: string; options: SweepOptions }
+  | { kind: 'trust'; files: Files; options: TrustOptions };
 
-export type AnalysisResult = BifurcationColumn | SweepRow;
+export type AnalysisResult = BifurcationColumn | SweepRow | TrustPart;
 
 export function analysisRunner(job: AnalysisJob): (value: number) => AnalysisResult {
+  if (job.kind === 'trust') return trustRunner(job.files.creature, job.files.gait, job.options);
   return job.kind === 'bifurcation'
     ? (v) => bifurcationColumn(job.files, job.path, v, job.options)
     : (v) => sweepRow(job.files, job.path, v, job.options);
@@ -18,6 +21,7 @@ export function analysisRunner(job: AnalysisJob): (value: number) => AnalysisRes
 
 /** What a task that could not be computed (a worker that died twice) reports. */
 export function failedAnalysis(job: AnalysisJob): (reason: string, value: number) => AnalysisResult {
+  if (job.kind === 'trust') return (reason, task) => failedTrustPart(job.files.creature, job.files.gait, job.options, task, reason);
   return job.kind === 'bifurcation'
     ? (reason, value) => ({ value, samples: [], period: null, status: 'failed', reason })
     : (reason, value) => ({ value, status: 'failed', reason, distance: NaN, speed: NaN, effort: NaN, work: {}, share: NaN, speedN: NaN, effortN: NaN, shareN: NaN });

@@ -5,6 +5,7 @@ import { UserError } from './errors.ts';
 import { SIMULATE_USAGE, simulateCommand } from './simulate.ts';
 import { SYNTH_USAGE, synthCommand } from './synth.ts';
 import { EXPERIMENT_USAGE, experimentCommand } from './experiment.ts';
+import { TRUST_USAGE, trustCommand } from './trust.ts';
 import { BIFURCATION_USAGE, PERIOD_USAGE, PHASE_USAGE, SWEEP_USAGE, bifurcationCommand, periodCommand, phaseCommand, sweepCommand } from './analysis.ts';
 
 export const USAGE = `usage: windup <command> [--flag value …]    (npm run windup -- <command> …)
@@ -20,6 +21,7 @@ commands:
   phase --creature FILE --gait FILE [--x VAR] [--y VAR] …                        a phase diagram (Fig. 13)
   period --creature FILE --gait FILE [--cycles N] [--var VAR] …                  period and Lyapunov exponent
   bifurcation --creature FILE --gait FILE --param PATH --from A --to B …         a bifurcation diagram (§5)
+  trust --creature FILE --gait FILE [--dt S] [--members M] …                     the gait's trust verdict: robust, knife-edge, chaotic or fell
 
 windup <command> --help shows a command's flags; docs/cli.md has the details.`;
 
@@ -31,6 +33,7 @@ const COMMANDS: Record<string, { usage: string; run: (argv: readonly string[]) =
   phase: { usage: PHASE_USAGE, run: phaseCommand },
   period: { usage: PERIOD_USAGE, run: periodCommand },
   bifurcation: { usage: BIFURCATION_USAGE, run: bifurcationCommand },
+  trust: { usage: TRUST_USAGE, run: trustCommand },
 };
 const COMING = new Set<string>();
 
@@ -54,7 +57,7 @@ export async function main(argv: readonly string[], io: Io): Promise<number> {
     const cmd = Object.hasOwn(COMMANDS, command) ? COMMANDS[command] : undefined;
     if (!cmd) {
       if (COMING.has(command)) throw new UserError(`${command}: not implemented yet (coming; available: simulate, synth, experiment)`);
-      throw new UserError(`unknown command "${command}" (available: simulate, synth, experiment, sweep, phase, period, bifurcation; see windup --help)`);
+      throw new UserError(`unknown command "${command}" (available: simulate, synth, experiment, sweep, phase, period, bifurcation, trust; see windup --help)`);
     }
     if (wantsHelp(rest)) {
       io.out(cmd.usage);

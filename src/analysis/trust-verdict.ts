@@ -1,0 +1,63 @@
+// The trust verdict's rules and thresholds: numbers in, one word and short sentences out.
+// Checked in this order, the first that applies wins (every finding is still listed):
+//   fell       the nominal trial at dt fails or falls, the long run blows up, or more than half of
+//              the perturbed starts at some step fail or fall;
+//   chaotic    no period found, or the largest Lyapunov exponent is not negative;
+//   knife-edge the single scores at dt, dt/2, dt/4 (or the ensemble means) differ by more than
+//              TRUST_TOLERANCE, or some perturbed start fails or ends far from the others;
+//   robust     none of these.
+import type { TrustReport, Verdict } from './trust.ts';
+
+/** Scores "agree" when (max − min) ≤ 5 % of max(|score|, floor). */
+export const TRUST_TOLERANCE = 0.05;
+/** Floor of that comparison and of "far off", in score units (1 cm for the distance metric): a creature that stands still does not disagree over millimetres. */
+export const TRUST_SCORE_FLOOR = 0.01;
+/** A perturbed start is far off when it differs from the ensemble median by more than 10 % of it (or the floor): a second outcome, not scatter. */
+export const FAR_OFF_FRACTION = 0.1;
+/** λ (1/s) must be below this: nearby starts converge. */
+export const LYAPUNOV_LIMIT = 0;
+/** More than this fraction of the perturbed starts failing or falling at one step means the gait falls. */
+export const FELL_MAJORITY = 0.5;
+/** A root that turns further than this from its initial angle has flipped over: a fall, whatever the guards. */
+export const FLIP_DEG = 90;
+
+const STEP_NAMES = ['dt', 'dt/2', 'dt/4'];
+
+const g = (x: number) => String(+x.toPrecision(3));
+const pct = (x: number) => `${+(100 * x).toPrecision(2)} %`;
+const signed = (x: number) => (x > 0 ? '+' : '') + g(x);
+
+export function trustVerdict(r: Omit<TrustReport, 'verdict' | 'reasons'>): { verdict: Verdict; reasons: string[] } {
+  const unit = r.settings.metric === 'distance' ? ' m' : '';
+  const fell: string[] = [], chaos: string[] = [], edge: string[] = [], fine: string[] = [];
+  const nominal = r.steps[0].single;
+  if (nominal.failed || nominal.fell) fell.push(`The nominal trial ${nominal.fell ? 'falls' : 'fails'} (${nominal.reason}).`);
+  if (r.section.failed) fell.push(`The long run fails (${r.section.reason}).`);
+  r.steps.forEach((p, i) => {
+    if (p.down > FELL_MAJORITY * p.ensemble.members) fell.push(`${p.down} of ${p.ensemble.members} perturbed starts fall or fail at ${STEP_NAMES[i]}.`);
+  });
+
+  if (r.section.kept === 0) chaos.push('The period was not checked: a cycle of the gait is too long for the section budget.');
+  else if (r.period === null) chaos.push(`No period found in ${r.section.kept} cycles after ${r.settings.transient} settling ones.`);
+  else fine.push(`Period ${r.period}.`);
+  const lam = r.lyapunov.perSecond;
+  if (lam === null) chaos.push('The Lyapunov exponent could not be estimated.');
+  else if (!(lam < LYAPUNOV_LIMIT)) chaos.push(`Lyapunov exponent ${signed(lam)} /s: nearby starts separate.`);
+  else fine.push(`Lyapunov exponent ${signed(lam)} /s: nearby starts converge.`);
+
+  const singles = r.steps.map((p) => (p.single.score === null ? 'failed' : g(p.single.score))).join(', ');
+  if (r.agreement.single === null) edge.push(`A single trial fails at a smaller step (${singles}${unit} at dt, dt/2, dt/4).`);
+  else if (r.agreement.single > TRUST_TOLERANCE) edge.push(`Single scores at dt, dt/2, dt/4 differ by ${pct(r.agreement.single)} (${singles}${unit}).`);
+  else fine.push(`Single scores at dt, dt/2, dt/4 agree within ${pct(r.agreement.single)} (${singles}${unit}).`);
+  const means = r.steps.map((p) => (p.ensemble.mean === null ? '—' : `${g(p.ensemble.mean)} ± ${g(p.ensemble.se ?? 0)}`)).join(', ');
+  if (r.agreement.ensemble === null || r.agreement.ensemble > TRUST_TOLERANCE)
+    edge.push(`Ensemble means at dt, dt/2, dt/4 differ${r.agreement.ensemble === null ? '' : ` by ${pct(r.agreement.ensemble)}`} (${means}${unit}).`);
+  else fine.push(`Ensemble means at dt, dt/2, dt/4 agree within ${pct(r.agreement.ensemble)} (${means}${unit}).`);
+  const farOff = r.steps.reduce((a, p) => a + p.farOff, 0), total = r.steps.reduce((a, p) => a + p.ensemble.members, 0);
+  if (farOff > 0) edge.push(`${farOff} of ${total} perturbed starts fail or end far from the others (over ${pct(FAR_OFF_FRACTION)} from the median).`);
+
+  const verdict: Verdict = fell.length ? 'fell' : chaos.length ? 'chaotic' : edge.length ? 'knife-edge' : 'robust';
+  const first = verdict === 'fell' ? fell : verdict === 'chaotic' ? chaos : verdict === 'knife-edge' ? edge : [];
+  const rest = [fell, chaos, edge].filter((b) => b !== first).flat();
+  return { verdict, reasons: [...first, ...rest, ...fine] };
+}
