@@ -26,18 +26,21 @@ export function ensembleStats(scores: readonly number[]): EnsembleStats {
   return { members: scores.length, counted: n, mean, se: sd / Math.sqrt(n), sd, min: ok[0], max: ok[n - 1], median };
 }
 
-/**
- * How far apart a few values are, relative to their size: (max − min) / max(max |v|, floor).
- * The floor keeps a creature that stands still (scores ≈ 0) from "disagreeing" by 100 % over a
- * millimetre. Infinite when a value is missing or not finite.
- */
-export function relativeSpread(values: readonly (number | null)[], floor: number): number {
+export interface Spread {
+  spread: number | null; // max − min, null when a value is missing (a failed trial)
+  relative: number | null; // spread / max |value| (null when missing or all zero)
+  big: number | null; // max |value|
+}
+
+/** How far apart a few values are: absolute, and relative to the largest of them. */
+export function spreadOf(values: readonly (number | null)[]): Spread {
   let lo = Infinity, hi = -Infinity, big = 0;
   for (const v of values) {
-    if (v === null || !Number.isFinite(v)) return Infinity;
+    if (v === null || !Number.isFinite(v)) return { spread: null, relative: null, big: null };
     lo = Math.min(lo, v);
     hi = Math.max(hi, v);
     big = Math.max(big, Math.abs(v));
   }
-  return values.length === 0 ? 0 : (hi - lo) / Math.max(big, floor);
+  if (values.length === 0) return { spread: 0, relative: 0, big: 0 };
+  return { spread: hi - lo, relative: big > 0 ? (hi - lo) / big : null, big };
 }

@@ -6,11 +6,12 @@
 //   knife-edge the single scores at dt, dt/2, dt/4 (or the ensemble means) differ by more than
 //              TRUST_TOLERANCE, or some perturbed start fails or ends far from the others;
 //   robust     none of these.
+import type { Spread } from './ensemble-stats.ts';
 import type { TrustReport, Verdict } from './trust.ts';
 
-/** Scores "agree" when (max − min) ≤ 5 % of max(|score|, floor). */
+/** Scores "agree" when max − min ≤ max(5 % of the largest |score|, the floor). */
 export const TRUST_TOLERANCE = 0.05;
-/** Floor of that comparison and of "far off", in score units (1 cm for the distance metric): a creature that stands still does not disagree over millimetres. */
+/** Absolute floor of that comparison and of "far off", in score units (1 cm for the distance metric): a creature that stands still does not disagree over millimetres. */
 export const TRUST_SCORE_FLOOR = 0.01;
 /** A perturbed start is far off when it differs from the ensemble median by more than 10 % of it (or the floor): a second outcome, not scatter. */
 export const FAR_OFF_FRACTION = 0.1;
@@ -20,6 +21,11 @@ export const LYAPUNOV_LIMIT = 0;
 export const FELL_MAJORITY = 0.5;
 /** A root that turns further than this from its initial angle has flipped over: a fall, whatever the guards. */
 export const FLIP_DEG = 90;
+
+/** Whether values spread this far agree (missing values never do). */
+export function agrees(a: Spread): boolean {
+  return a.spread !== null && a.big !== null && a.spread <= Math.max(TRUST_TOLERANCE * a.big, TRUST_SCORE_FLOOR);
+}
 
 const STEP_NAMES = ['dt', 'dt/2', 'dt/4'];
 
@@ -45,14 +51,16 @@ export function trustVerdict(r: Omit<TrustReport, 'verdict' | 'reasons'>): { ver
   else if (!(lam < LYAPUNOV_LIMIT)) chaos.push(`Lyapunov exponent ${signed(lam)} /s: nearby starts separate.`);
   else fine.push(`Lyapunov exponent ${signed(lam)} /s: nearby starts converge.`);
 
+  const apart = (a: Spread) => (a.relative !== null && a.big !== null && a.big * TRUST_TOLERANCE >= TRUST_SCORE_FLOOR ? pct(a.relative) : `${g(a.spread ?? 0)}${unit}`);
   const singles = r.steps.map((p) => (p.single.score === null ? 'failed' : g(p.single.score))).join(', ');
-  if (r.agreement.single === null) edge.push(`A single trial fails at a smaller step (${singles}${unit} at dt, dt/2, dt/4).`);
-  else if (r.agreement.single > TRUST_TOLERANCE) edge.push(`Single scores at dt, dt/2, dt/4 differ by ${pct(r.agreement.single)} (${singles}${unit}).`);
-  else fine.push(`Single scores at dt, dt/2, dt/4 agree within ${pct(r.agreement.single)} (${singles}${unit}).`);
+  const a1 = r.agreement.single;
+  if (a1.spread === null) edge.push(`A single trial fails at a smaller step (${singles}${unit} at dt, dt/2, dt/4).`);
+  else if (!agrees(a1)) edge.push(`Single scores at dt, dt/2, dt/4 differ by ${apart(a1)} (${singles}${unit}).`);
+  else fine.push(`Single scores at dt, dt/2, dt/4 agree within ${apart(a1)} (${singles}${unit}).`);
   const means = r.steps.map((p) => (p.ensemble.mean === null ? '—' : `${g(p.ensemble.mean)} ± ${g(p.ensemble.se ?? 0)}`)).join(', ');
-  if (r.agreement.ensemble === null || r.agreement.ensemble > TRUST_TOLERANCE)
-    edge.push(`Ensemble means at dt, dt/2, dt/4 differ${r.agreement.ensemble === null ? '' : ` by ${pct(r.agreement.ensemble)}`} (${means}${unit}).`);
-  else fine.push(`Ensemble means at dt, dt/2, dt/4 agree within ${pct(r.agreement.ensemble)} (${means}${unit}).`);
+  const a2 = r.agreement.ensemble;
+  if (!agrees(a2)) edge.push(`Ensemble means at dt, dt/2, dt/4 differ${a2.spread === null ? '' : ` by ${apart(a2)}`} (${means}${unit}).`);
+  else fine.push(`Ensemble means at dt, dt/2, dt/4 agree within ${apart(a2)} (${means}${unit}).`);
   const farOff = r.steps.reduce((a, p) => a + p.farOff, 0), total = r.steps.reduce((a, p) => a + p.ensemble.members, 0);
   if (farOff > 0) edge.push(`${farOff} of ${total} perturbed starts fail or end far from the others (over ${pct(FAR_OFF_FRACTION)} from the median).`);
 

@@ -12,7 +12,7 @@ import type { CreatureFile, GaitFile } from '../formats/types.ts';
 import { compile, compileGait, runTrial, type Controller, type Model, type State } from '../sim/index.ts';
 import { perturbStart, scoreOf, type Metric, type RobustStarts } from '../search/evaluation.ts';
 import { sectionTolerance } from './bifurcation.ts';
-import { ensembleStats, relativeSpread, type EnsembleStats } from './ensemble-stats.ts';
+import { ensembleStats, spreadOf, type EnsembleStats, type Spread } from './ensemble-stats.ts';
 import { largestLyapunov } from './lyapunov.ts';
 import { detectPeriod } from './periodicity.ts';
 import { poincareSection } from './poincare.ts';
@@ -81,8 +81,8 @@ export interface TrustReport {
   section: { cycles: number; kept: number; failed: boolean; reason: string | null };
   /** Per step (dt, dt/2, dt/4): the single nominal trial and the ensemble. */
   steps: { dt: number; single: TrialOutcome; ensemble: EnsembleStats; down: number; farOff: number }[];
-  /** Relative spreads over dt, dt/2, dt/4 (see relativeSpread), Infinity → null in JSON. */
-  agreement: { single: number | null; ensemble: number | null };
+  /** How far the single scores, and the ensemble means, at dt, dt/2, dt/4 are apart. */
+  agreement: { single: Spread; ensemble: Spread };
   /** Every duration a whole number of steps at dt (hence at dt/2, dt/4); else the controller carries the remainder over. */
   durationsWhole: boolean;
   cost: { steps: number; tasks: number };
@@ -103,7 +103,7 @@ export function trustSettings(creature: CreatureFile, gait: GaitFile, o: TrustOp
   const transient = Math.floor(cycles / 2);
   return {
     dt, duration, metric: o.metric ?? 'distance', fallGuard: o.fallGuard ?? false, maxRootTurnDeg: o.maxRootTurnDeg ?? null,
-    members, cycles, transient, lyapunovCycles: Math.min(LYAPUNOV_CYCLES, cycles - transient), seed: o.seed ?? TRUST_SEED, ...TRUST_PERTURBATION,
+    members, cycles, transient, lyapunovCycles: cycles - transient < MIN_KEPT_CYCLES ? 0 : Math.min(LYAPUNOV_CYCLES, cycles - transient), seed: o.seed ?? TRUST_SEED, ...TRUST_PERTURBATION,
   };
 }
 
@@ -220,11 +220,7 @@ export function combineTrust(creature: CreatureFile, gait: GaitFile, options: Tr
     const farOff = ms.filter((o) => o.score === null || median === null || farFrom(o.score, median)).length;
     return { dt: s.dt / d, single: singles.get(d)!, ensemble, down, farOff };
   });
-  const fin = (x: number) => (Number.isFinite(x) ? x : null);
-  const agreement = {
-    single: fin(relativeSpread(perStep.map((p) => p.single.score), TRUST_SCORE_FLOOR)),
-    ensemble: fin(relativeSpread(perStep.map((p) => p.ensemble.mean), TRUST_SCORE_FLOOR)),
-  };
+  const agreement = { single: spreadOf(perStep.map((p) => p.single.score)), ensemble: spreadOf(perStep.map((p) => p.ensemble.mean)) };
   const report: Omit<TrustReport, 'verdict' | 'reasons'> = {
     settings: s, period: sec.period, lyapunov: { perSecond: lyap.perSecond, perCycle: lyap.perCycle, cycles: lyap.cycles },
     section: { cycles: sec.cycles, kept: sec.kept, failed: sec.failed, reason: sec.reason }, steps: perStep, agreement,
