@@ -209,7 +209,8 @@ export function combineTrust(creature: CreatureFile, gait: GaitFile, options: Tr
       else members.get(p.divisor)![p.member] = p.outcome;
     }
   }
-  if (!sec || !lyap || singles.size !== DT_DIVISORS.length || [...members.values()].some((a) => a.some((x) => x === undefined) || a.length !== s.members))
+  // (Array.prototype.some skips holes, so count the members present instead.)
+  if (!sec || !lyap || singles.size !== DT_DIVISORS.length || [...members.values()].some((a) => a.filter((x) => x !== undefined).length !== s.members))
     throw new Error('combineTrust: some tasks are missing');
   const perStep = DT_DIVISORS.map((d) => {
     const ms = members.get(d)!;
