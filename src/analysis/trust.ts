@@ -244,3 +244,24 @@ export function assessTrust(creature: CreatureFile, gait: GaitFile, options: Tru
   for (let k = 0; k < n; k++) parts.push(run(k));
   return combineTrust(creature, gait, options, parts);
 }
+
+/** The verdict with its key numbers, small enough for a gait file's provenance or a tooltip. */
+export interface TrustSummary {
+  verdict: Verdict;
+  reasons: string[];
+  period: number | null;
+  lyapunov: number | null; // 1/s
+  dt: number[]; // s: dt, dt/2, dt/4
+  single: (number | null)[]; // the nominal score at each
+  ensemble: { mean: number | null; se: number | null; sd: number | null; min: number | null; max: number | null; failed: number }[];
+  settings: { members: number; cycles: number; duration: number; metric: Metric; seed: number };
+}
+
+export function trustSummary(r: TrustReport): TrustSummary {
+  return {
+    verdict: r.verdict, reasons: r.reasons, period: r.period, lyapunov: r.lyapunov.perSecond,
+    dt: r.steps.map((p) => p.dt), single: r.steps.map((p) => p.single.score),
+    ensemble: r.steps.map(({ ensemble: e }) => ({ mean: e.mean, se: e.se, sd: e.sd, min: e.min, max: e.max, failed: e.members - e.counted })),
+    settings: { members: r.settings.members, cycles: r.settings.cycles, duration: r.settings.duration, metric: r.settings.metric, seed: r.settings.seed },
+  };
+}

@@ -5,7 +5,8 @@ import type { CreatureFile } from '../formats/types.ts';
 import { serialiseGait } from '../formats/index.ts';
 import { createInlineEvaluator, type Evaluator } from '../search/evaluator.ts';
 import { createNodePool } from '../search/node-pool.ts';
-import { defaultSettings, STRATEGIES, synthesise, type Strategy, type SynthSettings } from '../search/synth.ts';
+import { trustSummary } from '../analysis/trust.ts';
+import { defaultSettings, NoRobustGaitError, STRATEGIES, synthesise, type Strategy, type SynthSettings } from '../search/synth.ts';
 import { parseFlags, positiveInteger, positiveNumber } from './args.ts';
 import { UserError } from './errors.ts';
 import { loadCreature } from './simulate.ts';
@@ -15,11 +16,12 @@ export const SYNTH_USAGE = `usage: windup synth --creature FILE [--seed N] [--ra
          [--strategy ${STRATEGIES.join('|')}] [--changes K] [--delta F] [--t0 T] [--sigma F] [--lambda L]
          [--restarts R] [--poses N] [--duration-per-pose S] [--timing fixed|period|durations] [--interpolation hold|linear]
          [--metric distance|distance-per-effort] [--fall-guard on|off] [--max-turn DEG] [--robust N]
-         [--trial-duration S] [--dt S] [--workers W] [--out GAIT]
+         [--trial-duration S] [--dt S] [--require robust] [--workers W] [--out GAIT]
 Defaults: seed 1, random 100, keep 5, trials 500, strategy random-delta, changes 1, delta 0.5 (of each range),
 t0 0.05 (score units), sigma 0.2, lambda 4, restarts 1, poses 4 (Luxo 3), duration-per-pose 0.08 s (Luxo 0.12),
 timing fixed, hold, metric distance, fall guard off, robust 1 (nominal start only), trial 4 s, the creature's dt,
-one worker per core.`;
+one worker per core. The result carries its trust verdict (robust, knife-edge, chaotic or fell: docs/analysis.md);
+--require robust returns the best robust gait among the best 8 distinct finalists, or exits 2 if none is.`;
 
 const FLAGS = {
   creature: { required: true, value: 'FILE' }, seed: { value: 'N' }, random: { value: 'N' }, keep: { value: 'K' },
@@ -27,7 +29,7 @@ const FLAGS = {
   sigma: { value: 'F' }, lambda: { value: 'L' }, restarts: { value: 'R' }, poses: { value: 'N' },
   'duration-per-pose': { value: 'S' }, timing: { value: 'fixed|period|durations' }, interpolation: { value: 'hold|linear' },
   metric: { value: 'distance|distance-per-effort' }, 'fall-guard': { value: 'on|off' }, 'max-turn': { value: 'DEG' },
-  robust: { value: 'N' }, 'trial-duration': { value: 'S' }, dt: { value: 'S' }, workers: { value: 'W' }, out: { value: 'GAIT' },
+  robust: { value: 'N' }, 'trial-duration': { value: 'S' }, dt: { value: 'S' }, workers: { value: 'W' }, out: { value: 'GAIT' }, require: { value: 'robust' },
 };
 
 function oneOf<T extends string>(flag: string, text: string, options: readonly T[]): T {
@@ -41,7 +43,7 @@ function integer(flag: string, text: string, min: number): number {
   return x;
 }
 
-export function parseSynthFlags(argv: readonly string[]): { creature: CreatureFile; settings: SynthSettings; workers: number | null; out: string | null } {
+export function parseSynthFlags(argv: readonly string[]): { creature: CreatureFile; settings: SynthSettings; workers: number | null; out: string | null; requireRobust: boolean } {
   const f = parseFlags(argv, FLAGS);
   const creature = loadCreature(f.creature, '--creature');
   const base = defaultSettings(creature, f.poses ? { space: { ...defaultSettings(creature).space, nState: positiveInteger('poses', f.poses) } } : {});
@@ -71,11 +73,12 @@ export function parseSynthFlags(argv: readonly string[]): { creature: CreatureFi
   if (f.dt) s.trial.dt = positiveNumber('dt', f.dt, 0.01);
   if (s.restarts > s.keep) s.keep = s.restarts;
   const workers = f.workers ? integer('workers', f.workers, 0) : null;
-  return { creature, settings: s, workers, out: f.out ?? null };
+  const requireRobust = f.require ? oneOf('require', f.require, ['robust'] as const) === 'robust' : false;
+  return { creature, settings: s, workers, out: f.out ?? null, requireRobust };
 }
 
 export async function synthCommand(argv: readonly string[]): Promise<string> {
-  const { creature, settings, workers, out } = parseSynthFlags(argv);
+  const { creature, settings, workers, out, requireRobust } = parseSynthFlags(argv);
   const job = { creature, space: settings.space, trial: settings.trial };
   // --workers 0 runs in this thread (no workers at all): the fallback, and a check of determinism.
   const ev: Evaluator = workers === 0 ? createInlineEvaluator(job) : createNodePool(job, workers ? { workers } : {});
@@ -84,6 +87,10 @@ export async function synthCommand(argv: readonly string[]): Promise<string> {
   try {
     const r = await synthesise(ev, creature, settings, {
       onProgress: (p) => progress(`${p.phase === 'random' ? 'phase 1 (random)' : 'phase 2 (' + settings.strategy + ')'}`, p.done, p.total),
+      requireRobust,
+    }).catch((e: unknown) => {
+      progress.end();
+      throw e instanceof NoRobustGaitError ? new UserError(`--require robust: ${e.message}`) : e;
     });
     progress.end();
     const seconds = (performance.now() - t0) / 1000;
@@ -97,7 +104,7 @@ export async function synthCommand(argv: readonly string[]): Promise<string> {
     return JSON.stringify({
       score: r.score, objective: r.objective, randomBestScore: r.randomBestScore, trials: r.trials, failedTrials: r.failedTrials, fellTrials: r.fellTrials,
       seconds: +seconds.toFixed(3), trialsPerSecond: +(r.trials / seconds).toFixed(1), workers: ev.workers, out,
-      robustness: { halfDtScore: r.robustness.halfDtScore, perturbed: r.robustness.perturbed },
+      trust: trustSummary(r.trust), ...(requireRobust ? { finalists: r.finalists } : {}),
       modes: r.modes.map((m) => m.score),
     });
   } finally {

@@ -1,6 +1,6 @@
 // Synthesis, both phases (paper §3): generate-and-test, then modify-and-test (or a stronger
-// optimiser) from the best distinct random modes, then a robustness re-check, then a gait file
-// with provenance. Every setting, default and unit is here; the CLI and the app only fill them in.
+// optimiser) from the best distinct random modes, then the trust verdict of the result (with
+// `requireRobust`: of the best finalists until one is robust), then a gait file with provenance. Every setting, default and unit is here; the CLI and the app only fill them in.
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
 import { APP_VERSION } from '../version.ts';
 import { cmaesSearch } from './cmaes-search.ts';
@@ -9,7 +9,8 @@ import type { Evaluator } from './evaluator.ts';
 import { generateAndTest } from './generate-and-test.ts';
 import { modifyAndTest, type SearchRun, type TrialRecord } from './modify-and-test.ts';
 import { onePlusLambda } from './one-plus-lambda.ts';
-import { recheck, type Robustness } from './robustness.ts';
+import { trustSummary, type TrustOptions, type TrustReport } from '../analysis/trust.ts';
+import { DEFAULT_FINALISTS, finalists, recheckFinalists, recordingEvaluator, trustOptionsFor, type Assessed, type Seen } from './robustness.ts';
 import { makeSpace, toGaitFile, type SpaceSpec } from './space.ts';
 import type { AnnealSchedule, StepRule } from './step-rules.ts';
 import { compile } from '../sim/model.ts';
@@ -54,17 +55,34 @@ export interface SynthResult {
   trials: number; // all trials, both phases
   failedTrials: number;
   fellTrials: number;
-  robustness: Robustness;
+  trust: TrustReport; // the verdict of the gait returned
+  finalists: Assessed[]; // the finalists assessed, best objective first
+}
+
+/** With `requireRobust`, no finalist was robust: the best finalist and its verdict. */
+export class NoRobustGaitError extends Error {
+  constructor(readonly best: { objective: number; trust: TrustReport }, readonly assessed: Assessed[]) {
+    const t = best.trust;
+    super(`no robust gait among the ${assessed.length} finalists; the best (objective ${+best.objective.toPrecision(4)}) is ${t.verdict}: ${t.reasons[0] ?? ''}`);
+    this.name = 'NoRobustGaitError';
+  }
+}
+
+export interface RecheckOptions {
+  requireRobust?: boolean; // return the best robust finalist, or throw NoRobustGaitError
+  finalists?: number; // assessed at most with requireRobust, default 8
+  trust?: TrustOptions; // scale the verdict down (members, cycles); trial settings come from the search
 }
 
 export interface SynthProgress { phase: 'random' | 'modify'; done: number; total: number }
 
 export async function synthesise(ev: Evaluator, creature: CreatureFile, s: SynthSettings,
-  options: { signal?: AbortSignal; onProgress?: (p: SynthProgress) => void; onTrial?: (run: number, t: number, rec: TrialRecord) => void } = {}): Promise<SynthResult> {
+  options: { signal?: AbortSignal; onProgress?: (p: SynthProgress) => void; onTrial?: (run: number, t: number, rec: TrialRecord) => void } & RecheckOptions = {}): Promise<SynthResult> {
   const model = compile(creature);
   const space = makeSpace(model, s.space);
-  const job: EvalJob = { creature, space: s.space, trial: s.trial };
   const { signal, onProgress } = options;
+  const seen: Seen[] = []; // every scored point, for the finalists of a robust re-check
+  if (options.requireRobust) ev = recordingEvaluator(ev, seen);
 
   const phase1 = await generateAndTest(ev, space, s.random, Math.max(s.keep, s.restarts), s.seed,
     { signal, onProgress: (done, total) => onProgress?.({ phase: 'random', done, total }) });
@@ -83,22 +101,26 @@ export async function synthesise(ev: Evaluator, creature: CreatureFile, s: Synth
     const start = phase1.modes[Math.min(r, phase1.modes.length - 1)];
     return runStrategy(ev, space, { x: start.x, score: start.score }, s, r, onTrial(r), signal);
   }));
-  let best = phase2[0];
-  for (const run of phase2) if (run.best.score > best.best.score) best = run;
-
-  const robustness = recheck(job, best.best.x, s.seed);
+  // The finalists, best objective first; without requireRobust only the first is assessed.
+  const finals = finalists(space, phase2.map((r) => r.best), seen, options.requireRobust ? options.finalists ?? DEFAULT_FINALISTS : 1);
+  const check = recheckFinalists(creature, finals.map((f) => toGaitFile(space, creature.name, f.x)), finals.map((f) => f.score),
+    trustOptionsFor(s.trial, options.trust), options.requireRobust ?? false);
+  if (options.requireRobust && !check.robustFound) throw new NoRobustGaitError({ objective: finals[0].score, trust: check.report }, check.assessed);
+  const chosen = finals[check.chosen];
+  const score = check.report.steps[0].single.score ?? -Infinity; // the nominal score, what `windup simulate` reproduces
   const provenance = {
-    metric: s.trial.metric, score: robustness.score, seed: s.seed, appVersion: APP_VERSION, createdBy: 'windup synth',
-    objective: best.best.score, randomBestScore, settings: settingsRecord(s), robustness,
+    metric: s.trial.metric, score, seed: s.seed, appVersion: APP_VERSION, createdBy: 'windup synth',
+    objective: chosen.score, randomBestScore, settings: settingsRecord(s), trust: trustSummary(check.report),
+    ...(options.requireRobust ? { requireRobust: true, finalists: check.assessed } : {}),
   };
-  const gait = toGaitFile(space, creature.name, best.best.x, { provenance });
+  const gait = toGaitFile(space, creature.name, chosen.x, { provenance });
   return {
-    gait, score: robustness.score, objective: best.best.score, randomBestScore,
+    gait, score, objective: chosen.score, randomBestScore,
     modes: phase1.modes.map((m) => ({ score: m.score, gait: toGaitFile(space, creature.name, m.x) })),
     runs: phase2, trials: s.random + total,
     failedTrials: phase1.failedTrials + phase2.reduce((a, r) => a + r.failedTrials, 0),
     fellTrials: phase1.fellTrials + phase2.reduce((a, r) => a + r.fellTrials, 0),
-    robustness,
+    trust: check.report, finalists: check.assessed,
   };
 }
 

@@ -33,8 +33,27 @@ describe('windup synth', () => {
     expect(gait.ok).toBe(true);
     if (!gait.ok) return;
     expect(gait.value.provenance).toMatchObject({ metric: 'distance', score: summary.score, seed: 5 });
+    expect(['robust', 'knife-edge', 'chaotic', 'fell']).toContain(summary.trust.verdict);
+    expect((gait.value.provenance as Record<string, unknown>).trust).toEqual(summary.trust);
+    expect(summary.trust.single[0]).toBe(summary.score);
     const sim = windup('simulate', '--creature', 'public/creatures/luxo.json', '--gait', out, '--duration', '1');
     expect(JSON.parse(sim.stdout).distance).toBe(summary.score);
+  });
+
+  it('--require robust returns a robust gait, or exits 2 saying none of the finalists is', () => {
+    const out = join(tmp, 'luxo-robust.json');
+    const r = windup('synth', '--creature', 'public/creatures/luxo.json', '--seed', '5', '--random', '16', '--keep', '3', '--trials', '30',
+      '--trial-duration', '1.5', '--workers', '1', '--require', 'robust', '--out', out);
+    if (r.code === 0) {
+      const summary = JSON.parse(r.stdout);
+      expect(summary.trust.verdict).toBe('robust');
+      expect(summary.finalists.at(-1).verdict).toBe('robust');
+      expect(JSON.parse(readFileSync(out, 'utf8')).provenance.trust).toEqual(summary.trust);
+    } else {
+      expect(r.code).toBe(2);
+      expect(r.stderr.trim().split('\n').at(-1)).toMatch(/^--require robust: no robust gait among the \d+ finalists; the best .* is (chaotic|knife-edge|fell): /);
+      expect(existsSync(out)).toBe(false);
+    }
   });
 
   it('refuses bad settings with a one-line message naming the flag', () => {
@@ -44,6 +63,7 @@ describe('windup synth', () => {
       [['--delta', '2'], '--delta: must be a number > 0 and ≤ 1'],
       [['--timing', 'sometimes'], '--timing: must be one of fixed, period, durations'],
       [['--metric', 'speed'], '--metric: must be one of distance, distance-per-effort'],
+      [['--require', 'sometimes'], '--require: must be one of robust'],
     ] as const;
     for (const [flags, message] of bad) {
       const r = windup('synth', '--creature', 'public/creatures/luxo.json', ...flags);

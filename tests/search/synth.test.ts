@@ -21,7 +21,7 @@ async function run(s: SynthSettings, workers: number) {
   const job = { creature: luxo, space: s.space, trial: s.trial };
   const ev = workers === 0 ? createInlineEvaluator(job) : createNodePool(job, { workers });
   try {
-    return await synthesise(ev, luxo, s);
+    return await synthesise(ev, luxo, s, { trust: { members: 4, cycles: 40 } }); // a small verdict: these tests are about the search
   } finally {
     await ev.close();
   }
@@ -52,8 +52,10 @@ describe('synthesis', () => {
     const m = compile(luxo);
     const replay = runTrial(m, compileGait(m, gait), { duration: 1.5 });
     expect(replay.distance).toBe(r.score);
-    expect(r.robustness.perturbed.starts).toBe(8);
-    expect(Number.isFinite(r.robustness.halfDtScore)).toBe(true);
+    // The trust verdict's nominal trial is the same trial: the recorded score is its score at dt.
+    expect(r.trust.steps[0].single.score).toBe(r.score);
+    expect(r.trust.settings.duration).toBe(1.5);
+    expect((gait.provenance as any).trust.verdict).toBe(r.trust.verdict);
   });
 
   it('with robust starts it maximises their mean, yet records the nominal score that a replay reproduces', async () => {
