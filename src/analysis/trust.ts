@@ -166,7 +166,8 @@ function sectionPart(m: Model, ctrl: Controller, s: TrustSettings, period: numbe
   if (kept < MIN_KEPT_CYCLES) return { kind: 'period', period: null, cycles: 0, kept: 0, failed: false, reason: null, steps: 0 };
   const sec = poincareSection(m, ctrl, s.cycles, [], { dt: s.dt });
   const states = sec.states.slice(s.transient);
-  const maxPeriod = Math.max(1, Math.min(16, Math.floor(states.length / 2)));
+  // A period must repeat at least three times in the kept cycles to count (two is a coincidence too easily).
+  const maxPeriod = Math.max(1, Math.min(16, Math.floor(states.length / 3)));
   const p = sec.failed ? null : detectPeriod(states, { maxPeriod, tail: states.length, absTol: sectionTolerance(m.nDof) }).period;
   const last = sec.times.length ? sec.times[sec.times.length - 1] : 0;
   return { kind: 'period', period: p, cycles: s.cycles, kept: states.length, failed: sec.failed, reason: sec.reason,
@@ -264,4 +265,15 @@ export function trustSummary(r: TrustReport): TrustSummary {
     ensemble: r.steps.map(({ ensemble: e }) => ({ mean: e.mean, se: e.se, sd: e.sd, min: e.min, max: e.max, failed: e.members - e.counted })),
     settings: { members: r.settings.members, cycles: r.settings.cycles, duration: r.settings.duration, metric: r.settings.metric, seed: r.settings.seed },
   };
+}
+
+/**
+ * The assessment with the tasks run elsewhere: `run` gets the task indices and returns their parts
+ * (in any order), e.g. an analysis pool on the job `{ kind: 'trust', files, options }` — Web Workers
+ * in the app (createWebAnalysisPool), worker_threads in the CLI. Same report as assessTrust.
+ */
+export async function assessTrustWith(creature: CreatureFile, gait: GaitFile, options: TrustOptions,
+  run: (tasks: number[]) => Promise<readonly TrustPart[]>): Promise<TrustReport> {
+  const n = trustTaskCount(trustSettings(creature, gait, options));
+  return combineTrust(creature, gait, options, await run(Array.from({ length: n }, (_, k) => k)));
 }

@@ -2,7 +2,7 @@
 // reasons, and every number — computed in worker_threads (--workers 0: in this thread; the
 // report is the same to the bit either way).
 import { createNodeAnalysisPool } from '../analysis/node-analysis-pool.ts';
-import { combineTrust, MAX_CYCLES, MAX_MEMBERS, trustRunner, trustSettings, trustTaskCount, type TrustOptions, type TrustPart, type TrustReport } from '../analysis/trust.ts';
+import { assessTrustWith, MAX_CYCLES, MAX_MEMBERS, trustRunner, type TrustOptions, type TrustPart, type TrustReport } from '../analysis/trust.ts';
 import type { Files } from '../analysis/parameter-path.ts';
 import { loadFiles } from './analysis-io.ts';
 import { parseFlags, positiveInteger, positiveNumber } from './args.ts';
@@ -54,25 +54,22 @@ export function parseTrustFlags(argv: readonly string[]): { files: Files; option
 
 /** The report, with its tasks run in `workers` worker_threads (0: this thread; null: one per core). */
 export async function trustReport(files: Files, options: TrustOptions, workers: number | null, onProgress?: (d: number, t: number) => void): Promise<TrustReport> {
-  const n = trustTaskCount(trustSettings(files.creature, files.gait, options));
-  const tasks = Array.from({ length: n }, (_, k) => k);
-  let parts: TrustPart[];
-  if (workers === 0) {
-    const run = trustRunner(files.creature, files.gait, options);
-    parts = tasks.map((k) => {
-      const p = run(k);
-      onProgress?.(k + 1, n);
-      return p;
-    });
-  } else {
+  return assessTrustWith(files.creature, files.gait, options, async (tasks) => {
+    if (workers === 0) {
+      const run = trustRunner(files.creature, files.gait, options);
+      return tasks.map((k) => {
+        const p = run(k);
+        onProgress?.(k + 1, tasks.length);
+        return p;
+      });
+    }
     const pool = createNodeAnalysisPool({ kind: 'trust', files, options }, workers ?? undefined);
     try {
-      parts = (await pool.run(tasks, { onProgress })) as TrustPart[];
+      return (await pool.run(tasks, { onProgress })) as TrustPart[];
     } finally {
       await pool.close();
     }
-  }
-  return combineTrust(files.creature, files.gait, options, parts);
+  });
 }
 
 export async function trustCommand(argv: readonly string[]): Promise<string> {
