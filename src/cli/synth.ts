@@ -6,6 +6,7 @@ import { serialiseGait } from '../formats/index.ts';
 import { createInlineEvaluator, type Evaluator } from '../search/evaluator.ts';
 import { createNodePool } from '../search/node-pool.ts';
 import { trustSummary } from '../analysis/trust.ts';
+import { trustReport } from './trust.ts';
 import { defaultSettings, NoRobustGaitError, STRATEGIES, synthesise, type Strategy, type SynthSettings } from '../search/synth.ts';
 import { parseFlags, positiveInteger, positiveNumber } from './args.ts';
 import { UserError } from './errors.ts';
@@ -86,8 +87,10 @@ export async function synthCommand(argv: readonly string[]): Promise<string> {
   const progress = progressLine(process.stderr);
   try {
     const r = await synthesise(ev, creature, settings, {
-      onProgress: (p) => progress(`${p.phase === 'random' ? 'phase 1 (random)' : 'phase 2 (' + settings.strategy + ')'}`, p.done, p.total),
+      onProgress: (p) => progress(p.phase === 'random' ? 'phase 1 (random)' : p.phase === 'trust' ? 'trust verdict (finalists)' : `phase 2 (${settings.strategy})`, p.done, p.total),
       requireRobust,
+      // The verdicts' tasks in worker_threads too (after the search, so the pools never compete).
+      assess: (c, g, o) => trustReport({ creature: c, gait: g }, o, workers),
     }).catch((e: unknown) => {
       progress.end();
       throw e instanceof NoRobustGaitError ? new UserError(`--require robust: ${e.message}`) : e;

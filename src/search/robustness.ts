@@ -66,17 +66,23 @@ export interface Recheck {
   robustFound: boolean;
 }
 
+/** Computes a verdict: in this thread by default, or in workers (the CLI passes a worker_threads pool). */
+export type Assess = (creature: CreatureFile, gait: GaitFile, options: TrustOptions) => TrustReport | Promise<TrustReport>;
+
 /**
  * Assesses the finalists' gaits in order. Not required robust: only the first (the best). Required:
  * until one is robust; if none is, the first is returned with `robustFound: false`.
  */
-export function recheckFinalists(creature: CreatureFile, gaits: readonly GaitFile[], objectives: readonly number[], options: TrustOptions,
-  requireRobust: boolean): Recheck {
+export async function recheckFinalists(creature: CreatureFile, gaits: readonly GaitFile[], objectives: readonly number[], options: TrustOptions,
+  requireRobust: boolean, o: { assess?: Assess; onProgress?: (done: number, total: number) => void } = {}): Promise<Recheck> {
+  const assess = o.assess ?? assessTrust;
   const assessed: Assessed[] = [];
   let first: TrustReport | null = null;
+  const total = requireRobust ? gaits.length : Math.min(1, gaits.length);
   for (let i = 0; i < gaits.length; i++) {
-    const report = assessTrust(creature, gaits[i], options);
+    const report = await assess(creature, gaits[i], options);
     assessed.push({ objective: objectives[i], verdict: report.verdict, score: report.steps[0].single.score });
+    o.onProgress?.(i + 1, total);
     first ??= report;
     if (!requireRobust || report.verdict === 'robust') return { chosen: i, report, assessed, robustFound: report.verdict === 'robust' };
   }

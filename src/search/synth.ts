@@ -10,7 +10,7 @@ import { generateAndTest } from './generate-and-test.ts';
 import { modifyAndTest, type SearchRun, type TrialRecord } from './modify-and-test.ts';
 import { onePlusLambda } from './one-plus-lambda.ts';
 import { trustSummary, type TrustOptions, type TrustReport } from '../analysis/trust.ts';
-import { DEFAULT_FINALISTS, finalists, recheckFinalists, recordingEvaluator, trustOptionsFor, type Assessed, type Seen } from './robustness.ts';
+import { DEFAULT_FINALISTS, finalists, recheckFinalists, recordingEvaluator, trustOptionsFor, type Assess, type Assessed, type Seen } from './robustness.ts';
 import { makeSpace, toGaitFile, type SpaceSpec } from './space.ts';
 import type { AnnealSchedule, StepRule } from './step-rules.ts';
 import { compile } from '../sim/model.ts';
@@ -72,9 +72,10 @@ export interface RecheckOptions {
   requireRobust?: boolean; // return the best robust finalist, or throw NoRobustGaitError
   finalists?: number; // assessed at most with requireRobust, default 8
   trust?: TrustOptions; // scale the verdict down (members, cycles); trial settings come from the search
+  assess?: Assess; // where verdicts are computed, default this thread
 }
 
-export interface SynthProgress { phase: 'random' | 'modify'; done: number; total: number }
+export interface SynthProgress { phase: 'random' | 'modify' | 'trust'; done: number; total: number }
 
 export async function synthesise(ev: Evaluator, creature: CreatureFile, s: SynthSettings,
   options: { signal?: AbortSignal; onProgress?: (p: SynthProgress) => void; onTrial?: (run: number, t: number, rec: TrialRecord) => void } & RecheckOptions = {}): Promise<SynthResult> {
@@ -103,8 +104,9 @@ export async function synthesise(ev: Evaluator, creature: CreatureFile, s: Synth
   }));
   // The finalists, best objective first; without requireRobust only the first is assessed.
   const finals = finalists(space, phase2.map((r) => r.best), seen, options.requireRobust ? options.finalists ?? DEFAULT_FINALISTS : 1);
-  const check = recheckFinalists(creature, finals.map((f) => toGaitFile(space, creature.name, f.x)), finals.map((f) => f.score),
-    trustOptionsFor(s.trial, options.trust), options.requireRobust ?? false);
+  const check = await recheckFinalists(creature, finals.map((f) => toGaitFile(space, creature.name, f.x)), finals.map((f) => f.score),
+    trustOptionsFor(s.trial, options.trust), options.requireRobust ?? false,
+    { assess: options.assess, onProgress: (done, total) => onProgress?.({ phase: 'trust', done, total }) });
   if (options.requireRobust && !check.robustFound) throw new NoRobustGaitError({ objective: finals[0].score, trust: check.report }, check.assessed);
   const chosen = finals[check.chosen];
   const score = check.report.steps[0].single.score ?? -Infinity; // the nominal score, what `windup simulate` reproduces

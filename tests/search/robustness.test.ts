@@ -34,15 +34,15 @@ describe('finalists', () => {
 });
 
 describe('choosing among finalists', () => {
-  it('without a requirement, assesses only the best; with one, goes on to the first robust finalist', () => {
-    const any = recheckFinalists(luxo, [chaotic, hop], [2, 1], TRUST, false);
+  it('without a requirement, assesses only the best; with one, goes on to the first robust finalist', async () => {
+    const any = await recheckFinalists(luxo, [chaotic, hop], [2, 1], TRUST, false);
     expect(any).toMatchObject({ chosen: 0, robustFound: false });
     expect(any.assessed.map((a) => a.verdict)).toEqual(['chaotic']);
-    const robust = recheckFinalists(luxo, [chaotic, hop], [2, 1], TRUST, true);
+    const robust = await recheckFinalists(luxo, [chaotic, hop], [2, 1], TRUST, true);
     expect(robust).toMatchObject({ chosen: 1, robustFound: true });
     expect(robust.assessed.map((a) => a.verdict)).toEqual(['chaotic', 'robust']);
     expect(robust.report.verdict).toBe('robust');
-    const none = recheckFinalists(luxo, [chaotic], [2], TRUST, true);
+    const none = await recheckFinalists(luxo, [chaotic], [2], TRUST, true);
     expect(none).toMatchObject({ chosen: 0, robustFound: false });
   });
 
