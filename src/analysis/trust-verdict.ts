@@ -51,7 +51,9 @@ export function trustVerdict(r: Omit<TrustReport, 'verdict' | 'reasons'>): { ver
   else if (!(lam < LYAPUNOV_LIMIT)) chaos.push(`Lyapunov exponent ${signed(lam)} /s: nearby starts separate.`);
   else fine.push(`Lyapunov exponent ${signed(lam)} /s: nearby starts converge.`);
 
-  const apart = (a: Spread) => (a.relative !== null && a.big !== null && a.big * TRUST_TOLERANCE >= TRUST_SCORE_FLOOR ? pct(a.relative) : `${g(a.spread ?? 0)}${unit}`);
+  // In per cent; where the floor decides (small scores), in score units with the per cent beside.
+  const apart = (a: Spread) => (a.relative !== null && a.big !== null && a.big * TRUST_TOLERANCE >= TRUST_SCORE_FLOOR ? pct(a.relative)
+    : `${g(a.spread ?? 0)}${unit}${a.relative === null ? '' : ` (${pct(a.relative)})`}`);
   const singles = r.steps.map((p) => (p.single.score === null ? 'failed' : g(p.single.score))).join(', ');
   const a1 = r.agreement.single;
   if (a1.spread === null) edge.push(`A single trial fails at a smaller step (${singles}${unit} at dt, dt/2, dt/4).`);

@@ -176,14 +176,16 @@ function sectionPart(m: Model, ctrl: Controller, s: TrustSettings, period: numbe
 
 function trial(m: Model, ctrl: Controller, s: TrustSettings, dt: number, onStart: ((st: State) => void) | null): TrialOutcome {
   // Flipping over ends no trial (the score stays what `windup simulate` reports) but counts as a fall.
-  const flip = FLIP_RAD;
-  let theta0 = NaN, flipped = false;
+  // Sampled every 50 steps (5 ms at 1e-4 s): a flip takes far longer than that.
+  let theta0 = 0, flipped = false;
   const r = runTrial(m, ctrl, {
     duration: s.duration, dt, fallGuard: s.fallGuard, maxRootTurnDeg: s.maxRootTurnDeg ?? undefined, traceEvery: 50,
-    onStart: (st) => onStart?.(st),
+    onStart: (st) => {
+      onStart?.(st);
+      theta0 = st.q[2];
+    },
     onSample: (st) => {
-      if (theta0 !== theta0) theta0 = st.q[2];
-      else if (st.q[2] - theta0 > flip || theta0 - st.q[2] > flip) flipped = true;
+      if (st.q[2] - theta0 > FLIP_RAD || theta0 - st.q[2] > FLIP_RAD) flipped = true;
     },
   });
   const score = scoreOf(r, s.metric);

@@ -54,6 +54,17 @@ describe('trust verdict', () => {
     expect(r.reasons[0]).toMatch(/No period found/);
   });
 
+  it('a cheetah that flips over is "fell", although no guard ended its trials', () => {
+    // docs/analysis.md: this gait flips the cheetah over at every stiffer back damping from kd = 0.01.
+    const cheetah: CreatureFile = read('public/creatures/cheetah.json');
+    for (const j of cheetah.joints) if (j.passive) j.passive.kd = 0.05;
+    const r = assessTrust(cheetah, read('public/gaits/cheetah-synth.json'), { members: 2, cycles: 24 });
+    expect(r.verdict).toBe('fell');
+    expect(r.steps[0].single).toMatchObject({ failed: false, fell: true });
+    expect(r.steps[0].single.score).not.toBeNull(); // the score is still what simulate reports
+    expect(r.reasons[0]).toMatch(/^The nominal trial falls \(flipped/);
+  });
+
   it('is deterministic, and the tasks combine to the same report in any order', () => {
     const a = assessTrust(luxo, still(2), QUICK);
     expect(assessTrust(luxo, still(2), QUICK)).toEqual(a);
