@@ -1,10 +1,11 @@
 // The trust verdict's rules and thresholds: numbers in, one word and short sentences out.
 // Checked in this order, the first that applies wins (every finding is still listed):
 //   fell       the nominal trial at dt fails or falls, the long run blows up, or more than half of
-//              the perturbed starts at some step fail or fall;
+//              the perturbed starts at dt fail or fall;
 //   chaotic    no period found, or the largest Lyapunov exponent is not negative;
 //   knife-edge the single scores at dt, dt/2, dt/4 (or the ensemble means) differ by more than
-//              TRUST_TOLERANCE, or some perturbed start fails or ends far from the others;
+//              TRUST_TOLERANCE, or some perturbed start fails or ends far from the others (most
+//              falling at dt/2 or dt/4 only is a knife-edge too);
 //   robust     none of these.
 import type { Spread } from './ensemble-stats.ts';
 import type { TrustReport, Verdict } from './trust.ts';
@@ -17,7 +18,7 @@ export const TRUST_SCORE_FLOOR = 0.01;
 export const FAR_OFF_FRACTION = 0.1;
 /** λ (1/s) must be below this: nearby starts converge. */
 export const LYAPUNOV_LIMIT = 0;
-/** More than this fraction of the perturbed starts failing or falling at one step means the gait falls. */
+/** More than this fraction of the perturbed starts failing or falling at dt means the gait falls. */
 export const FELL_MAJORITY = 0.5;
 /** A root that turns further than this from its initial angle has flipped over: a fall, whatever the guards. */
 export const FLIP_DEG = 90;
@@ -39,8 +40,10 @@ export function trustVerdict(r: Omit<TrustReport, 'verdict' | 'reasons'>): { ver
   const nominal = r.steps[0].single;
   if (nominal.failed || nominal.fell) fell.push(`The nominal trial ${nominal.fell ? 'falls' : 'fails'} (${nominal.reason}).`);
   if (r.section.failed) fell.push(`The long run fails (${r.section.reason}).`);
+  // At the nominal step a majority of falls is a fall; at a smaller step only, a knife-edge (the
+  // outcome hangs on the step's O(dt) error).
   r.steps.forEach((p, i) => {
-    if (p.down > FELL_MAJORITY * p.ensemble.members) fell.push(`${p.down} of ${p.ensemble.members} perturbed starts fall or fail at ${STEP_NAMES[i]}.`);
+    if (p.down > FELL_MAJORITY * p.ensemble.members) (i === 0 ? fell : edge).push(`${p.down} of ${p.ensemble.members} perturbed starts fall or fail at ${STEP_NAMES[i]}.`);
   });
 
   if (r.section.kept === 0) chaos.push('The period was not checked: a cycle of the gait is too long for the section budget.');

@@ -1,6 +1,7 @@
 // Synthesis, both phases (paper §3): generate-and-test, then modify-and-test (or a stronger
 // optimiser) from the best distinct random modes, then the trust verdict of the result (with
-// `requireRobust`: of the best finalists until one is robust), then a gait file with provenance. Every setting, default and unit is here; the CLI and the app only fill them in.
+// `requireRobust`: of the best finalists until one is robust), then a gait file with provenance.
+// Every setting, default and unit is here; the CLI and the app only fill them in.
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
 import { APP_VERSION } from '../version.ts';
 import { cmaesSearch } from './cmaes-search.ts';
@@ -81,6 +82,7 @@ export async function synthesise(ev: Evaluator, creature: CreatureFile, s: Synth
   options: { signal?: AbortSignal; onProgress?: (p: SynthProgress) => void; onTrial?: (run: number, t: number, rec: TrialRecord) => void } & RecheckOptions = {}): Promise<SynthResult> {
   const model = compile(creature);
   const space = makeSpace(model, s.space);
+  const job: EvalJob = { creature, space: s.space, trial: s.trial };
   const { signal, onProgress } = options;
   const seen: Seen[] = []; // every scored point, for the finalists of a robust re-check
   if (options.requireRobust) ev = recordingEvaluator(ev, seen);

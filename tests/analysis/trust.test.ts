@@ -110,11 +110,12 @@ describe('the rules', () => {
     r.agreement.single = spreadOf(xs);
   };
 
-  it('a nominal fall or a majority of falling starts is "fell"; a minority is a knife-edge', () => {
+  it('a nominal fall or a majority of falling starts at dt is "fell"; a minority, or falls at a smaller step only, a knife-edge', () => {
     expect(base.verdict).toBe('robust');
     expect(edit((r) => { r.steps[0].single.fell = true; r.steps[0].single.reason = 'fell: test'; }).verdict).toBe('fell');
-    expect(edit((r) => { r.steps[2].down = 3; }).verdict).toBe('fell'); // 3 of 4
-    expect(edit((r) => { r.steps[2].down = 2; r.steps[2].farOff = 2; }).verdict).toBe('knife-edge'); // 2 of 4
+    expect(edit((r) => { r.steps[0].down = 3; r.steps[0].farOff = 3; }).verdict).toBe('fell'); // 3 of 4 at dt
+    expect(edit((r) => { r.steps[0].down = 2; r.steps[0].farOff = 2; }).verdict).toBe('knife-edge'); // 2 of 4
+    expect(edit((r) => { r.steps[2].down = 4; }).verdict).toBe('knife-edge'); // all, but at dt/4 only
   });
 
   it('no period or λ ≥ 0 is chaotic, even when the scores agree', () => {
