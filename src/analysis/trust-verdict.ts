@@ -43,6 +43,7 @@ export function trustVerdict(r: Omit<TrustReport, 'verdict' | 'reasons'>): { ver
   // At the nominal step a majority of falls is a fall; at a smaller step only, a knife-edge (the
   // outcome hangs on the step's O(dt) error).
   r.steps.forEach((p, i) => {
+    if (i > 0 && (p.single.failed || p.single.fell) && !(nominal.failed || nominal.fell)) edge.push(`The nominal trial ${p.single.fell ? 'falls' : 'fails'} at ${STEP_NAMES[i]} (${p.single.reason}).`);
     if (p.down > FELL_MAJORITY * p.ensemble.members) (i === 0 ? fell : edge).push(`${p.down} of ${p.ensemble.members} perturbed starts fall or fail at ${STEP_NAMES[i]}.`);
   });
 

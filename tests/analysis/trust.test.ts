@@ -116,6 +116,7 @@ describe('the rules', () => {
     expect(edit((r) => { r.steps[0].down = 3; r.steps[0].farOff = 3; }).verdict).toBe('fell'); // 3 of 4 at dt
     expect(edit((r) => { r.steps[0].down = 2; r.steps[0].farOff = 2; }).verdict).toBe('knife-edge'); // 2 of 4
     expect(edit((r) => { r.steps[2].down = 4; }).verdict).toBe('knife-edge'); // all, but at dt/4 only
+    expect(edit((r) => { r.steps[1].single.fell = true; }).verdict).toBe('knife-edge'); // the nominal start falls at dt/2 only
   });
 
   it('no period or λ ≥ 0 is chaotic, even when the scores agree', () => {
