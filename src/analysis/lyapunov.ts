@@ -24,11 +24,10 @@ export function largestLyapunov(m: Model, ctrl: Controller, cycles: number, tran
   for (let k = 0; k < ctrl.nState; k++) period += ctrl.durations[k];
   const a = createState(m), b = createState(m);
   const runCycle = (...ss: (typeof a)[]) => {
-    const last = ctrl.nState - 1;
     for (;;) {
-      const before = ss[0].ctrlIndex;
+      const before = ss[0].ctrlCycles;
       for (const s of ss) step(m, s, ctrl, dt);
-      if (before === last && ss[0].ctrlIndex === 0) return;
+      if (ss[0].ctrlCycles !== before) return;
     }
   };
   for (let k = 0; k < transient; k++) runCycle(a);

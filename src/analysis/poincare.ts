@@ -38,17 +38,16 @@ export function poincareSection(m: Model, ctrl: Controller, cycles: number, read
     out.times.push(s.t);
   };
   record();
-  const last = ctrl.nState - 1;
   let k = 0;
   while (out.states.length <= cycles) {
-    const before = s.ctrlIndex;
+    const before = s.ctrlCycles;
     step(m, s, ctrl, dt);
     if (++k % 1000 === 0 && !Number.isFinite(s.q[1] + s.qd[0] + s.qd[2])) {
       out.failed = true;
       out.reason = `non-finite state at t = ${s.t.toFixed(3)} s`;
       break;
     }
-    if (before === last && s.ctrlIndex === 0) record();
+    if (s.ctrlCycles !== before) record();
   }
   return out;
 }

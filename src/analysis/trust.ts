@@ -112,30 +112,18 @@ export function trustTaskCount(s: TrustSettings): number {
   return 2 + DT_DIVISORS.length * (1 + s.members);
 }
 
-/**
- * A controller whose ring has at least two states. With one state the section (which samples when
- * the ring wraps from its last state to state 0) would sample every step; splitting the state into
- * two halves with the same pose drives the creature identically (the target never changes).
- */
-function ringOfTwo(gait: GaitFile): GaitFile {
-  if (gait.poses.length > 1) return gait;
-  const d = gait.durations[0] / 2;
-  return { ...gait, poses: [gait.poses[0], gait.poses[0]], durations: [d, d] };
-}
-
 /** The runner of one job: compiles once, then runs tasks by index (in a worker or in this thread). */
 export function trustRunner(creature: CreatureFile, gait: GaitFile, options: TrustOptions = {}): (task: number) => TrustPart {
   const s = trustSettings(creature, gait, options);
   const m = compile(creature);
   const ctrl = compileGait(m, gait);
-  const ring = compileGait(m, ringOfTwo(gait));
   const period = gait.durations.reduce((a, b) => a + b, 0);
   const starts: RobustStarts = { starts: s.members, jointDeg: s.jointDeg, rootVelocity: s.rootVelocity, seed: s.seed };
   return (task) => {
-    if (task === 0) return sectionPart(m, ring, s, period);
+    if (task === 0) return sectionPart(m, ctrl, s, period);
     if (task === 1) {
       if (s.lyapunovCycles < 1) return { kind: 'lyapunov', perSecond: null, perCycle: null, cycles: 0, steps: 0 };
-      const l = largestLyapunov(m, ring, s.lyapunovCycles, s.transient, { dt: s.dt });
+      const l = largestLyapunov(m, ctrl, s.lyapunovCycles, s.transient, { dt: s.dt });
       const fin = (x: number) => (Number.isFinite(x) ? x : null);
       return { kind: 'lyapunov', perSecond: fin(l.perSecond), perCycle: fin(l.perCycle), cycles: l.cycles,
         steps: Math.round(((s.transient + 2 * l.cycles) * period) / s.dt) };

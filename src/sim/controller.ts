@@ -119,7 +119,10 @@ export function advanceController(s: State, ctrl: Controller, dt: number): void 
   // despite rounding in the running sum.
   while (t >= ctrl.durations[k] - dt * 1e-6) {
     t -= ctrl.durations[k];
-    k = k + 1 === ctrl.nState ? 0 : k + 1;
+    if (++k === ctrl.nState) {
+      k = 0;
+      s.ctrlCycles++;
+    }
     if (t < 0) t = 0;
   }
   s.ctrlTime = t;
@@ -144,7 +147,10 @@ function eventEdge(s: State, ctrl: Controller): boolean {
   prev.set(on);
   s.contactPrevStep = s.steps;
   if (fired) {
-    s.ctrlIndex = k + 1 === ctrl.nState ? 0 : k + 1;
+    if (k + 1 === ctrl.nState) {
+      s.ctrlIndex = 0;
+      s.ctrlCycles++;
+    } else s.ctrlIndex = k + 1;
     s.ctrlTime = 0;
   }
   return fired;
