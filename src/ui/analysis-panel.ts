@@ -206,23 +206,48 @@ export function initAnalysisPanel(root: HTMLElement, ctx: AppContext): void {
     sweepStatus.value = `0 / ${values.length + 1} trials…`;
     const t0 = performance.now();
     const total = values.length + 1;
+    // One batch per value (the nominal row first), so that rows are kept and drawn as they arrive
+    // and a cancelled sweep still shows what it finished.
+    const rows: (SweepRow | undefined)[] = new Array(values.length);
+    let nominalRow: SweepRow | null = null;
+    let done = 0;
+    let drawTimer: ReturnType<typeof setTimeout> | null = null;
+    const partial = () => {
+      if (!nominalRow) return;
+      const got = values.flatMap((_, i) => (rows[i] ? [rows[i]!] : []));
+      run.result = normaliseSweep(f, path, nominalRow, got, options);
+      drawSweep(run);
+    };
+    const arrived = () => {
+      done++;
+      sweepBar.value = done / total;
+      sweepStatus.value = `${done} / ${total} trials · ${((performance.now() - t0) / 1000).toFixed(1)} s`;
+      drawTimer ??= setTimeout(() => { drawTimer = null; partial(); }, 150); // redraws throttled
+    };
+    const signal = sweepAbort.signal;
     try {
-      // The nominal row is one more value in the pool.
-      const rows = await pool.run([nominal.value, ...values], { signal: sweepAbort.signal, onProgress: (d) => {
-        sweepBar.value = d / total;
-        sweepStatus.value = `${d} / ${total} trials · ${((performance.now() - t0) / 1000).toFixed(1)} s`;
-      } }) as SweepRow[];
-      run.result = normaliseSweep(f, path, rows[0], rows.slice(1), options);
+      await Promise.all([
+        pool.run([nominal.value], { signal }).then(([r]) => { nominalRow = r as SweepRow; arrived(); }),
+        ...values.map((v, i) => pool.run([v], { signal }).then(([r]) => { rows[i] = r as SweepRow; arrived(); })),
+      ]);
+      const all = rows as SweepRow[];
+      const nom = nominalRow as unknown as SweepRow;
+      run.result = normaliseSweep(f, path, nom, all, options);
       run.done = true;
-      const falls = rows.slice(1).filter((x) => x.status !== 'ok').length;
+      const falls = all.filter((x) => x.status !== 'ok').length;
       sweepStatus.value = `done: ${values.length} values in ${((performance.now() - t0) / 1000).toFixed(1)} s · nominal ${fmt(nominal.value)}: `
-        + (rows[0].status === 'ok' ? `${rows[0].speed.toFixed(3)} m/s, work share ${pct(rows[0].share)}` : `the nominal trial ${rows[0].status}`)
+        + (nom.status === 'ok' ? `${nom.speed.toFixed(3)} m/s, work share ${pct(nom.share)}` : `the nominal trial ${nom.status}`)
         + (falls ? ` · ${falls} fell or failed` : '');
       drawSweep(run);
     } catch (e) {
-      if ((e as Error).name === 'AbortError') sweepStatus.value = 'Cancelled.';
-      else { sweepStatus.value = 'Failed.'; ctx.errors.show('sweep', (e as Error).message); }
+      if ((e as Error).name === 'AbortError') {
+        partial();
+        const kept = run.result?.rows.length ?? 0;
+        sweepStatus.value = `Cancelled after ${kept} of ${values.length} values` + (kept ? '; the rows finished are drawn.' : '.');
+        if (!run.result) sweepChart.set({ xLabel: label(f, run.path), yLabel: 'relative to nominal', series: [], empty: 'Cancelled before any row finished' });
+      } else { sweepStatus.value = 'Failed.'; ctx.errors.show('sweep', (e as Error).message); }
     } finally {
+      if (drawTimer) clearTimeout(drawTimer);
       sweepAbort = null;
       await pool.close();
       sweepRun.disabled = false;

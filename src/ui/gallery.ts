@@ -1,9 +1,12 @@
 // The phase-1 gallery: the best distinct random gaits, each as a small live animation (its trial
 // looped every 4 s) with its score; click one to load it into the editor. One animation loop for
-// all cards; it stops when the gallery is emptied or the tab is hidden.
+// all cards; it stops when the gallery is emptied or the tab is hidden. The gallery belongs to
+// the creature it was made for: its caption names it, and its cards are disabled while the
+// editor holds another creature (they would not fit it).
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
 import { centreOfMass, compile, compileGait, createState, forward, integrate, resetState, type Controller, type Model, type State } from '../sim/index.ts';
 import { h } from './dom.ts';
+import { scoreBadge, type ScoreVerdict } from './score-badge.ts';
 import { drawScene, fitCamera, type Camera } from './render-creature.ts';
 import { TRIAL_SECONDS } from './trial-score.ts';
 
@@ -16,18 +19,23 @@ export class Gallery {
   private last = 0;
   private readonly com = new Float64Array(2);
 
-  constructor(private readonly root: HTMLElement, private readonly onPick: (gait: GaitFile, index: number) => void) {}
+  private creatureName = '';
 
-  show(creature: CreatureFile, items: { gait: GaitFile; score: number }[], unit = ' m'): void {
+  constructor(private readonly root: HTMLElement, private readonly caption: HTMLElement,
+    private readonly onPick: (gait: GaitFile, index: number) => void) {}
+
+  show(creature: CreatureFile, items: { gait: GaitFile; score: number; verdict?: ScoreVerdict | null }[], unit = ' m'): void {
     const model = compile(creature);
     this.model = model;
     this.cards = [];
+    this.creatureName = creature.name;
     const els = items.map((item, i) => {
       const canvas = h('canvas', { width: 150, height: 96, 'aria-hidden': 'true' });
       const button = h('button', { type: 'button', class: 'card', 'data-testid': 'gallery-item',
-        'aria-label': `Random gait ${i + 1}, score ${item.score.toFixed(3)}${unit}: load into the editor` },
-      canvas, h('span', { text: `#${i + 1} · ${item.score.toFixed(3)}${unit}` }));
+        'aria-label': `${creature.name} random gait ${i + 1}, score ${item.score.toFixed(3)}${unit}: load into the editor` },
+      canvas, h('span', { text: `#${i + 1} · ${item.score.toFixed(3)}${unit}` }, scoreBadge(item.verdict)));
       button.addEventListener('click', () => {
+        if (button.disabled) return;
         for (const b of this.root.querySelectorAll('.card')) b.setAttribute('aria-pressed', String(b === button));
         this.onPick(item.gait, i);
       });
@@ -37,6 +45,7 @@ export class Gallery {
       return button;
     });
     this.root.replaceChildren(...els);
+    this.setApplicable(true);
     if (!this.running && this.cards.length) {
       this.running = true;
       this.last = performance.now();
@@ -47,6 +56,15 @@ export class Gallery {
   clear(): void {
     this.cards = [];
     this.root.replaceChildren();
+    this.caption.textContent = '';
+  }
+
+  /** Enables the cards, or disables them with a caption saying whose gaits they are. */
+  setApplicable(on: boolean, why = ''): void {
+    if (!this.cards.length) return;
+    for (const b of this.root.querySelectorAll<HTMLButtonElement>('.card')) b.disabled = !on;
+    this.caption.textContent = on ? `Best random gaits of ${this.creatureName}:` : `Best random gaits of ${this.creatureName}${why ? ` (${why})` : ''}: they do not fit the creature in the editor`;
+    this.caption.classList.toggle('stale', !on);
   }
 
   private tick = 0;

@@ -13,7 +13,9 @@ export function docFromText(text: string, current: Doc): Result<Doc> {
   const json = parseJsonText(text);
   if (!json.ok) return json;
   const v = json.value;
-  if (isObject(v) && v.format === 'windup-gait/1') {
+  // Any windup-gait/… tag is read as a gait, so that another version gets the gait loader's
+  // message naming the gait format (not the creature loader's).
+  if (isObject(v) && typeof v.format === 'string' && v.format.startsWith('windup-gait/')) {
     const embedded = 'creatureFile' in v;
     const g = embedded ? parseGait(v) : parseGait(v, current.creature);
     if (!g.ok) return g;

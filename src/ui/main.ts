@@ -5,6 +5,7 @@ import type { EvalJob, EvalResult } from '../search/evaluation.ts';
 import { createWebPool } from '../search/web-pool.ts';
 import { byId } from './dom.ts';
 import { ErrorBox } from './errors.ts';
+import { GaitMenu } from './gait-menu.ts';
 import { LiveView } from './live-view.ts';
 import { PoseEditor } from './pose-editor.ts';
 import { entryLabel, loadEntry, loadManifest, loadShippedGait, type Entry } from './shipped.ts';
@@ -56,9 +57,12 @@ function bindPlayback(store: Store): void {
   document.addEventListener('keydown', (e) => {
     const t = e.target;
     const typing = t instanceof HTMLTextAreaElement || (t instanceof HTMLInputElement && ['text', 'number', 'search', 'url'].includes(t.type));
-    if (e.code === 'Space' && !typing && !(t instanceof HTMLSelectElement) && !(t instanceof HTMLInputElement && t.type !== 'range' && t.type !== 'checkbox')) {
+    // Space plays and pauses only where it has no job of its own: a focused button, checkbox,
+    // select, link or tab keeps it (a focused Play button toggles by its own click).
+    const ownsSpace = t instanceof Element && t.closest('button, input:not([type="range"]), select, textarea, a[href], summary, [contenteditable], [role="tab"], [role="button"]');
+    if (e.code === 'Space' && !ownsSpace) {
       e.preventDefault();
-      setPlaying(!live.playing);
+      if (!e.repeat) setPlaying(!live.playing);
     } else if ((e.ctrlKey || e.metaKey) && e.key.toLowerCase() === 'z' && !typing) {
       e.preventDefault();
       if (e.shiftKey) store.redo();
@@ -86,18 +90,11 @@ async function main(): Promise<void> {
     select.value = i >= 0 ? String(i) : 'custom';
   };
   showCreatureName(first.doc);
-  // The shipped gaits of the current creature; choosing one replaces the gait (undoable).
-  const fillGaits = (doc: Doc) => {
-    const entry = entries.find((e) => entryLabel(e) === doc.creature.name.toLowerCase());
-    const files = entry?.gaits ?? (entry?.gait ? [entry.gait] : []);
-    gaitSelect.replaceChildren(new Option(files.length ? 'shipped gaits…' : '(none shipped)', ''), ...files.map((f) => new Option(f.replace(/\.json$/, ''), f)));
-    gaitSelect.value = '';
-    gaitSelect.disabled = files.length === 0;
-  };
-  fillGaits(first.doc);
+  const gaitMenu = new GaitMenu(gaitSelect, entries);
+  void gaitMenu.setCreature(first.doc);
   gaitSelect.addEventListener('change', async () => {
     const file = gaitSelect.value;
-    if (!file) return;
+    if (!file.endsWith('.json')) { gaitMenu.show(store.doc); return; }
     try {
       const gait = await loadShippedGait(file, store.doc.creature);
       errors.clear('gait');
@@ -105,8 +102,8 @@ async function main(): Promise<void> {
       store.edit(`load gait ${file}`, (d) => (d.gait = structuredClone(gait)));
     } catch (e) {
       errors.show('gait', e instanceof Error ? e.message : String(e));
+      gaitMenu.show(store.doc);
     }
-    gaitSelect.value = '';
   });
 
   const scorer = makeScorer((r) => {
@@ -133,7 +130,8 @@ async function main(): Promise<void> {
     shownCreature = doc.creature;
     show(doc, refit);
     showCreatureName(doc);
-    if (refit) fillGaits(doc);
+    if (refit) void gaitMenu.setCreature(doc);
+    else gaitMenu.show(doc);
   });
   select.addEventListener('change', async () => {
     try {

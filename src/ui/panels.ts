@@ -36,6 +36,8 @@ export async function startupDoc(entries: Entry[], errors: ErrorBox): Promise<St
       return { doc: { creature: shared.value.creature, gait: shared.value.gait }, from: 'link', settings: shared.value.settings };
     }
     errors.show('share link (not opened; your previous work is kept)', shared.errors);
+    // Reported once: a reload or the next autosave must not meet the bad fragment again.
+    history.replaceState(null, '', location.pathname + location.search);
   }
   const saved = loadSession(localStorage);
   if (saved?.ok) return { doc: { creature: saved.value.state.creature, gait: saved.value.state.gait }, from: 'autosave', settings: saved.value.state.settings, ui: saved.value.ui };

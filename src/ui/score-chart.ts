@@ -1,7 +1,10 @@
 // The live optimisation chart (d3): for every run, the best score so far as a line and each
 // trial's score as a dot, against the trial number; several runs overlaid in distinct colours.
-// Redraws at most once per animation frame however fast trials arrive. Styles are attributes,
-// not CSS, so the exported SVG stands alone.
+// Failed trials (no score) are red crosses in a strip of their own under the plot, never dots
+// that would read as low scores. Redraws at most every MIN_REDRAW_MS, in an animation frame,
+// however fast trials arrive; `flush` draws at once (a run's end, an export), so the picture and
+// its exports always hold every finished trial. Styles are attributes, not CSS, so the exported
+// SVG stands alone.
 import * as d3 from 'd3';
 
 export interface ChartRun {
@@ -12,6 +15,8 @@ export interface ChartRun {
 }
 
 const W = 420, H = 240, M = { top: 14, right: 12, bottom: 38, left: 52 };
+const FAIL_STRIP = 12; // px under the plot area for failed trials
+const RED = '#c0392b';
 const COLOURS = ['#3f6fb5', '#d9822b', '#2a9d55', '#a23b72', '#6b5b95', '#b8860b'];
 const MAX_RUNS = 6;
 const MIN_REDRAW_MS = 200;
@@ -71,27 +76,43 @@ export class ScoreChart {
     this.pending = true;
     const wait = Math.max(0, this.lastDraw + MIN_REDRAW_MS - performance.now());
     setTimeout(() => requestAnimationFrame(() => {
-      this.pending = false;
-      this.draw();
+      if (this.pending) this.draw();
     }), wait);
+  }
+
+  /** Draws now if anything is waiting to be drawn. */
+  flush(): void {
+    if (this.pending) this.draw();
   }
 
   private lastDraw = -Infinity;
 
   private draw(): void {
+    this.pending = false;
     this.lastDraw = performance.now();
     const svg = d3.select(this.svg);
     svg.selectAll('*').remove();
-    svg.attr('data-points', this.points).attr('font-family', 'system-ui, sans-serif').attr('font-size', 11);
+    const failed = this.runs.reduce((a, r) => a + r.scores.filter((v) => !Number.isFinite(v)).length, 0);
+    const last = this.runs[this.runs.length - 1];
+    // What is drawn, for the tests: every trial (dots + crosses), the failed ones, the last run's best.
+    svg.attr('data-points', this.points).attr('data-drawn', this.points).attr('data-failed', failed)
+      .attr('data-best', last?.best.length ? last.best[last.best.length - 1] : null)
+      .attr('font-family', 'system-ui, sans-serif').attr('font-size', 11);
     svg.append('rect').attr('width', W).attr('height', H).attr('fill', '#ffffff');
     const n = Math.max(10, ...this.runs.map((r) => r.scores.length));
     const finite = this.runs.flatMap((r) => r.scores.filter((s) => Number.isFinite(s)));
     const lo = Math.min(0, ...finite), hi = Math.max(0.01, ...finite);
     const x = d3.scaleLinear().domain([0, n]).range([M.left, W - M.right]);
     const top = M.top + 14 * this.runs.length; // room for the legend above the curves
-    const y = d3.scaleLinear().domain([lo, hi]).nice().range([H - M.bottom, top]);
+    const bottom = H - M.bottom - FAIL_STRIP; // the failed-trial strip lies below the y range
+    const y = d3.scaleLinear().domain([lo, hi]).nice().range([bottom, top]);
     svg.append('g').attr('transform', `translate(0,${H - M.bottom})`).call(d3.axisBottom(x).ticks(6));
     svg.append('g').attr('transform', `translate(${M.left},0)`).call(d3.axisLeft(y).ticks(6));
+    if (failed) {
+      svg.append('line').attr('x1', M.left).attr('x2', W - M.right).attr('y1', bottom + 2).attr('y2', bottom + 2)
+        .attr('stroke', '#e3e6eb').attr('stroke-dasharray', '2,2');
+      svg.append('text').attr('x', W - M.right).attr('y', bottom + 1).attr('text-anchor', 'end').attr('font-size', 9).attr('fill', RED).text('failed');
+    }
     svg.append('text').attr('x', (M.left + W - M.right) / 2).attr('y', H - 6).attr('text-anchor', 'middle').attr('fill', '#1d2430').text('trial');
     svg.append('text').attr('transform', `translate(13,${(M.top + H - M.bottom) / 2}) rotate(-90)`).attr('text-anchor', 'middle')
       .attr('fill', '#1d2430').text(this.yLabel);
@@ -103,12 +124,15 @@ export class ScoreChart {
     const line = d3.line<number>().x((_, i) => x(i + 1)).y((v) => y(v)).defined((v) => Number.isFinite(v));
     this.runs.forEach((run, r) => {
       // Dots as one path: thousands of trials stay one DOM node.
-      let dots = '';
+      let dots = '', crosses = '';
+      const fy = H - M.bottom - FAIL_STRIP / 2;
       run.scores.forEach((s, i) => {
-        const py = Number.isFinite(s) ? y(s) : H - M.bottom - 2;
-        dots += `M${x(i + 1).toFixed(1)},${py.toFixed(1)}h0.01`;
+        const px = x(i + 1);
+        if (Number.isFinite(s)) dots += `M${px.toFixed(1)},${y(s).toFixed(1)}h0.01`;
+        else crosses += `M${(px - 2.5).toFixed(1)},${(fy - 2.5).toFixed(1)}l5,5m0,-5l-5,5`;
       });
-      svg.append('path').attr('d', dots).attr('stroke', run.colour).attr('stroke-opacity', 0.35).attr('stroke-width', 3).attr('stroke-linecap', 'round');
+      svg.append('path').attr('data-role', 'trials').attr('d', dots).attr('stroke', run.colour).attr('stroke-opacity', 0.35).attr('stroke-width', 3).attr('stroke-linecap', 'round');
+      if (crosses) svg.append('path').attr('data-role', 'failed').attr('d', crosses).attr('fill', 'none').attr('stroke', RED).attr('stroke-width', 1.2);
       svg.append('path').attr('d', line(run.best) ?? '').attr('fill', 'none').attr('stroke', run.colour).attr('stroke-width', 2);
       const best = run.best[run.best.length - 1];
       svg.append('text').attr('x', M.left + 8).attr('y', M.top + 10 + 14 * r).attr('fill', run.colour)
@@ -118,6 +142,7 @@ export class ScoreChart {
 
   /** The chart as a standalone SVG document. */
   toSvgText(): string {
+    this.flush();
     return new XMLSerializer().serializeToString(this.svg);
   }
 
