@@ -41,18 +41,21 @@ export class GaitMenu {
     this.show(doc);
   }
 
-  /** Shows the editor's gait in the menu. */
-  show(doc: Doc): void {
+  /** Shows the editor's gait in the menu; `whole` when it arrived whole (a search, a file), not by edits. */
+  show(doc: Doc, whole = false): void {
+    if (whole) this.base = null;
     const mine = content(doc.gait);
     const match = this.files.find((f) => this.known.get(f) === mine);
+    const fetched = this.known.size > 0;
     if (match) {
       this.base = match;
+      this.info.textContent = 'shipped gaits…';
       this.select.value = match;
       this.select.title = `The editor holds the shipped gait ${match}`;
       return;
     }
     const name = (f: string) => f.replace(/\.json$/, '');
-    this.info.textContent = this.files.length === 0 ? '(none shipped)' : this.base ? `${name(this.base)} (modified)` : 'other gait';
+    this.info.textContent = this.files.length === 0 ? '(none shipped)' : this.base ? `${name(this.base)} (modified)` : fetched ? 'other gait' : 'shipped gaits…';
     this.select.value = '';
     this.select.title = this.base ? `The editor's gait is ${name(this.base)} with changes; pick a shipped gait to load it` : 'Load a shipped gait';
   }

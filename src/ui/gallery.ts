@@ -10,6 +10,8 @@ import { scoreBadge, type ScoreVerdict } from './score-badge.ts';
 import { drawScene, fitCamera, type Camera } from './render-creature.ts';
 import { TRIAL_SECONDS } from './trial-score.ts';
 
+const CARDS_PER_FRAME = 2;
+
 interface Card { ctx: CanvasRenderingContext2D; ctrl: Controller; state: State; camera: Camera; pending: number }
 
 export class Gallery {
@@ -60,27 +62,37 @@ export class Gallery {
   }
 
   /** Enables the cards, or disables them with a caption saying whose gaits they are. */
-  setApplicable(on: boolean, why = ''): void {
+  setApplicable(on: boolean, editorCreature = ''): void {
     if (!this.cards.length) return;
     for (const b of this.root.querySelectorAll<HTMLButtonElement>('.card')) b.disabled = !on;
-    this.caption.textContent = on ? `Best random gaits of ${this.creatureName}:` : `Best random gaits of ${this.creatureName}${why ? ` (${why})` : ''}: they do not fit the creature in the editor`;
+    this.caption.textContent = on ? `Best random gaits of ${this.creatureName}:`
+      : `Best random gaits of ${this.creatureName}: they do not fit ${editorCreature === this.creatureName ? 'the changed creature' : editorCreature || 'the creature'} in the editor`;
     this.caption.classList.toggle('stale', !on);
   }
 
   private tick = 0;
+  private onScreen = true;
+  private observer: IntersectionObserver | null = null;
 
-  // Each card is drawn on every other frame (about 30 fps), half the cards per frame, so that the
-  // gallery costs the page little while a search runs beside it.
+  // At most CARDS_PER_FRAME cards are drawn per frame, in turn (6 cards: each about 20 fps), and
+  // none while the gallery is hidden or scrolled away: in a trace of a search, the cards' canvases
+  // were a large part of the page's main-thread work (animation frames, layer updates, commits).
   private frame(now: number): void {
     const m = this.model;
     if (!m || this.cards.length === 0) { this.running = false; return; }
+    if (!this.observer && typeof IntersectionObserver !== 'undefined') {
+      this.observer = new IntersectionObserver((es) => { this.onScreen = es.some((e) => e.isIntersecting); });
+      this.observer.observe(this.root);
+    }
     const elapsed = Math.min(0.1, (now - this.last) / 1000);
     this.last = now;
-    this.tick++;
-    if (!document.hidden) {
+    const visible = !document.hidden && this.onScreen && this.root.offsetParent !== null;
+    if (visible) {
+      const n = this.cards.length;
+      const first = this.tick++ * CARDS_PER_FRAME;
       this.cards.forEach((card, i) => {
-        card.pending += elapsed;
-        if ((i + this.tick) % 2 !== 0) return;
+        card.pending = Math.min(0.25, card.pending + elapsed); // after a long hide, resume rather than catch up
+        if (((i - first) % n + n) % n >= CARDS_PER_FRAME) return;
         const s = card.state;
         if (s.t >= TRIAL_SECONDS) {
           resetState(m, s);

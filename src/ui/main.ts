@@ -124,14 +124,14 @@ async function main(): Promise<void> {
     redoButton.disabled = !store.canRedo;
   };
   let shownCreature = store.doc.creature;
-  store.subscribe((doc) => {
+  store.subscribe((doc, change, label) => {
     // A new creature gets a fresh camera; a gait edit keeps the view steady.
     const refit = doc.creature.name !== shownCreature.name;
     shownCreature = doc.creature;
     show(doc, refit);
     showCreatureName(doc);
     if (refit) void gaitMenu.setCreature(doc);
-    else gaitMenu.show(doc);
+    else gaitMenu.show(doc, change === 'edit' && /^(optimised gait|random gait|import )/.test(label)); // not "modified": another gait
   });
   select.addEventListener('change', async () => {
     try {

@@ -48,7 +48,7 @@ export function makeFields(cores: number) {
     trialS: num('Trial length (s)', 'opt-trial-s', TRIAL_SECONDS, 0.1, 60, 0.5),
     fall: choice('Fall guard', 'opt-fall', [['off', 'off'], ['on', 'fail on a fall']], 'off', 'A trial fails when a fragile link touches the ground (CLI --fall-guard)'),
     maxTurn: num('Max turn (deg)', 'opt-max-turn', 0, 0, 3600, 5, 'A trial fails when the body turns further than this; 0 = no limit (CLI --max-turn)'),
-    robust: num('Perturbed starts', 'opt-robust', 1, 1, 64, 1, 'Score each gait by its mean over this many slightly perturbed starts (±0.5° per joint, ±0.01 m/s); 1 = the nominal start only (CLI --robust)'),
+    robust: num('Robust starts', 'opt-robust', 1, 1, 64, 1, 'Score each gait by its mean over this many slightly perturbed starts (±0.5° per joint, ±0.01 m/s); 1 = the nominal start only (CLI --robust)'),
     workers: num('Workers', 'opt-workers', Math.max(1, cores - 1), 1, 32, 1, 'Web Workers for the search; the default leaves one core for the page'),
     delta: num('Delta at start', 'opt-delta', 0.5, 0.01, 1, 0.05, 'Step of the delta rules at trial 0, as a fraction of each range'),
     t0: num('Anneal T₀', 'opt-t0', 0.05, 0, 10, 0.01, 'Initial temperature, in score units'),

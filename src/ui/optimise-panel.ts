@@ -84,7 +84,7 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
     const ok = fits();
     apply.disabled = !(ok && (results?.final || results?.top));
     apply.title = results && !ok ? `The results are ${results.name}'s; load ${results.name} again to apply them` : '';
-    gallery.setApplicable(ok, results ? `from a search on ${results.name}` : '');
+    gallery.setApplicable(ok, ctx.store.doc.creature.name);
   };
 
   // The space defaults follow the creature (synth.ts: 3 × 120 ms for Luxo, 4 × 80 ms otherwise).
@@ -164,11 +164,12 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
       close: () => pool.close(),
     };
     const total = (fromEditor ? 1 : s.random) + s.restarts * s.trials;
-    let done = 0, failed = 0;
+    let done = 0, failed = 0, charted = 0;
     let phase = fromEditor ? 'modify-and-test' : 'random gaits';
     const t0 = performance.now();
     let pausedMs = 0; // time spent paused: not part of the rate or the ETA
     const activeSecs = () => (performance.now() - t0 - pausedMs - (paused ? performance.now() - paused.since : 0)) / 1000;
+    const failures = () => (failed ? ` · ${failed} of ${charted} trials failed (× on the chart)` : '');
     const best = () => (res.top ? ` · best ${res.top.score.toFixed(3)}${unit}` : '');
     const progress = (phase: string) => {
       bar.value = total ? done / total : 1;
@@ -178,7 +179,7 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
       status.dataset.activeS = secs.toFixed(3);
       status.dataset.wallS = ((performance.now() - t0) / 1000).toFixed(3);
       status.value = `${phase}${paused ? ' (paused)' : ''}: ${done} / ${total} trials · ${rate > 0 ? rate.toFixed(0) : '—'} trials/s · ETA ${Number.isFinite(eta) ? `${eta.toFixed(0)} s` : '—'}`
-        + best() + (failed ? ` · ${failed} failed` : '');
+        + best() + failures();
     };
     onPause = (on) => {
       if (on) paused = { ...makeGate(), since: performance.now() };
@@ -213,6 +214,7 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
           if (signal.aborted) return;
           done++;
           res.trials = done;
+          charted++;
           if (rec.failed) failed++;
           chart.push(series, rec.score, rec.best);
           progress(phase);
@@ -223,7 +225,7 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
       res.top = { x: top.best.x, score: top.best.score };
       res.final = toGaitFile(sp, creature.name, top.best.x, { provenance: provenance(s, top.best.score) });
       chart.flush();
-      status.value = `done: ${done} / ${total} trials in ${activeSecs().toFixed(1)} s` + best() + (failed ? ` · ${failed} failed` : '');
+      status.value = `done: ${done} / ${total} trials in ${activeSecs().toFixed(1)} s` + best() + failures();
     } catch (e) {
       chart.flush();
       if ((e as Error).name === 'AbortError') {

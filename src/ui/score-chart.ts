@@ -111,7 +111,7 @@ export class ScoreChart {
     if (failed) {
       svg.append('line').attr('x1', M.left).attr('x2', W - M.right).attr('y1', bottom + 2).attr('y2', bottom + 2)
         .attr('stroke', '#e3e6eb').attr('stroke-dasharray', '2,2');
-      svg.append('text').attr('x', W - M.right).attr('y', bottom + 1).attr('text-anchor', 'end').attr('font-size', 9).attr('fill', RED).text('failed');
+      svg.append('text').attr('x', M.left - 4).attr('y', bottom + FAIL_STRIP / 2 + 3).attr('text-anchor', 'end').attr('font-size', 9).attr('fill', RED).text('failed');
     }
     svg.append('text').attr('x', (M.left + W - M.right) / 2).attr('y', H - 6).attr('text-anchor', 'middle').attr('fill', '#1d2430').text('trial');
     svg.append('text').attr('transform', `translate(13,${(M.top + H - M.bottom) / 2}) rotate(-90)`).attr('text-anchor', 'middle')

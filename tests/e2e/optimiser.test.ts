@@ -121,7 +121,7 @@ describe('optimiser in Chromium', () => {
       // At once, no waiting for a redraw.
       const [drawn, failed] = [await chartAttr(page, 'data-drawn'), await chartAttr(page, 'data-failed')];
       expect(drawn).toBe(30);
-      const reported = Number(/(\d+) failed/.exec(await status(page))?.[1] ?? 0);
+      const reported = Number(/(\d+) of 30 trials failed/.exec(await status(page))?.[1] ?? 0);
       expect(failed).toBe(reported);
       const [dl] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name: 'Chart SVG' }).click()]);
       const svg = (await readFile((await dl.path())!)).toString();
