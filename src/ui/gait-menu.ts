@@ -6,7 +6,7 @@ import { entryLabel, loadShippedGait, type Entry } from './shipped.ts';
 import type { Doc } from './store.ts';
 
 /** The gait's control content (poses, timing, …) as a canonical string: provenance and notes aside. */
-function content(g: GaitFile): string {
+export function gaitContent(g: GaitFile): string {
   const { provenance: _p, description: _d, creatureFile: _c, ...rest } = g;
   const sort = (v: unknown): unknown => Array.isArray(v) ? v.map(sort)
     : v && typeof v === 'object' ? Object.fromEntries(Object.keys(v).sort().map((k) => [k, sort((v as Record<string, unknown>)[k])])) : v;
@@ -35,7 +35,7 @@ export class GaitMenu {
     this.select.replaceChildren(this.info, ...this.files.map((f) => new Option(f.replace(/\.json$/, ''), f)));
     this.select.disabled = this.files.length === 0;
     this.show(doc);
-    const loaded = await Promise.all(this.files.map((f) => loadShippedGait(f, doc.creature).then((g) => [f, content(g)] as const, () => null)));
+    const loaded = await Promise.all(this.files.map((f) => loadShippedGait(f, doc.creature).then((g) => [f, gaitContent(g)] as const, () => null)));
     if (this.creature !== name) return; // another creature meanwhile
     for (const l of loaded) if (l) this.known.set(l[0], l[1]);
     this.show(doc);
@@ -44,7 +44,7 @@ export class GaitMenu {
   /** Shows the editor's gait in the menu; `whole` when it arrived whole (a search, a file), not by edits. */
   show(doc: Doc, whole = false): void {
     if (whole) this.base = null;
-    const mine = content(doc.gait);
+    const mine = gaitContent(doc.gait);
     const match = this.files.find((f) => this.known.get(f) === mine);
     const fetched = this.known.size > 0;
     if (match) {

@@ -158,8 +158,11 @@ describe('optimiser in Chromium', () => {
       expect(wall - active).toBeGreaterThan(2.3); // the pause is not counted
       const m = /: (\d+) \/ \d+ trials · (\d+) trials\/s/.exec(await status(page))!;
       expect(Number(m[2])).toBeGreaterThan(0.8 * (Number(m[1]) / active) - 1);
+      // Stop while paused: the search wakes up to stop, and keeps its best.
+      await page.getByTestId('optimise-pause').click();
       await page.getByTestId('optimise-stop').click();
-      await untilStatus(page, /^Stopped/);
+      await untilStatus(page, /^Stopped after \d+ trials; best so far/);
+      expect(await page.getByTestId('optimise-start').isEnabled()).toBe(true);
 
       await page.locator('#opt-from').selectOption('random');
       await page.locator('#opt-random').fill('0');
