@@ -97,7 +97,7 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
   let creatureName = ctx.store.doc.creature.name;
   ctx.store.subscribe((doc) => {
     if (search && creatureKey(doc.creature) !== search.key) {
-      search.why = `the creature changed to ${doc.creature.name}`;
+      search.why = doc.creature.name === search.name ? `${search.name} was edited` : `the creature changed to ${doc.creature.name}`;
       stopSearch();
     }
     if (doc.creature.name !== creatureName) { creatureName = doc.creature.name; syncDefaults(); }
@@ -230,7 +230,7 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
       chart.flush();
       if ((e as Error).name === 'AbortError') {
         status.value = me.why
-          ? `Stopped after ${done} trials: ${me.why}. Its results are ${me.name}'s and are not applied to another creature.`
+          ? `Stopped after ${done} trials: ${me.why}. Its results are for the ${me.name} it started on and are not applied to another creature.`
           : `Stopped after ${done} trials` + (res.top ? `; best so far ${res.top.score.toFixed(3)}${unit} — “Apply best” gives it.` : '.');
       } else { status.value = 'Failed.'; ctx.errors.show('optimise', (e as Error).message); }
     } finally {
