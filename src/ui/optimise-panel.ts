@@ -5,7 +5,7 @@
 // when the editor's creature changes the search stops, and its results (best, gallery) can be
 // applied only while the editor holds that creature again. Stop keeps the best point found so far.
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
-import type { EvalJob } from '../search/evaluation.ts';
+import type { EvalJob, EvalResult } from '../search/evaluation.ts';
 import { abortError, type Evaluator } from '../search/evaluator.ts';
 import { generateAndTest } from '../search/generate-and-test.ts';
 import { fromGaitFile, makeSpace, toGaitFile, type Space } from '../search/space.ts';
@@ -151,15 +151,23 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
     badge.replaceChildren(scoreBadge(null));
     const pool = createWebPool(job, workers);
     // Every point scored passes here: the best one is kept whichever phase, run or strategy found
-    // it, so that Stop can offer it (the strategies report only scores while they run).
+    // it, so that Stop can offer it (the strategies report only scores while they run). A large
+    // batch (phase 1) goes in chunks, so that Pause holds it too; points are independent, so the
+    // results are the same.
+    const chunk = Math.max(1, pool.workers * 4);
     const ev: Evaluator = {
       workers: pool.workers,
-      async evaluate(xs, o) {
-        while (paused) await paused.promise;
-        if (o?.signal?.aborted) throw abortError();
-        const rs = await pool.evaluate(xs, o);
-        rs.forEach((r, i) => { if (r.score > (res.top?.score ?? -Infinity)) res.top = { x: Float64Array.from(xs[i]), score: r.score }; });
-        return rs;
+      async evaluate(xs, o = {}) {
+        const out: EvalResult[] = [];
+        for (let i = 0; i < xs.length; i += chunk) {
+          while (paused) await paused.promise;
+          if (o.signal?.aborted) throw abortError();
+          const part = xs.slice(i, i + chunk);
+          const rs = await pool.evaluate(part, { signal: o.signal, onProgress: o.onProgress && ((d) => o.onProgress!(i + d, xs.length)) });
+          rs.forEach((r, k) => { if (r.score > (res.top?.score ?? -Infinity)) res.top = { x: Float64Array.from(part[k]), score: r.score }; });
+          out.push(...rs);
+        }
+        return out;
       },
       close: () => pool.close(),
     };

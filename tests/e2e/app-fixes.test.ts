@@ -44,17 +44,18 @@ describe('app fixes in Chromium', () => {
       await page.locator('#sweep-param').selectOption('joints.A1.actuator.kp');
       await page.locator('#sweep-from').fill('5');
       await page.locator('#sweep-to').fill('30');
-      await page.locator('#sweep-steps').fill('80');
-      await page.locator('#sweep-duration').fill('30');
+      await page.locator('#sweep-steps').fill('200');
+      await page.locator('#sweep-duration').fill('60'); // long enough that Cancel comes well before the end
       await page.getByTestId('sweep-run').click();
       await page.waitForFunction(() => /^([4-9]|\d\d+) \//.test(document.querySelector('[data-testid="sweep-status"]')!.textContent ?? ''));
       await page.getByTestId('sweep-cancel').click();
-      await page.waitForFunction(() => /^Cancelled/.test(document.querySelector('[data-testid="sweep-status"]')!.textContent ?? ''));
+      await page.waitForFunction(() => /^Cancelled/.test(document.querySelector('[data-testid="sweep-status"]')!.textContent ?? ''))
+        .catch(async (e) => { throw new Error(`${e}; status: ${await page.getByTestId('sweep-status').textContent()}`); });
       const run = (await page.evaluate(() => window.windupAnalysis!.sweep))!;
       const kept = run.result!.rows.length;
       expect(kept).toBeGreaterThanOrEqual(3);
-      expect(kept).toBeLessThan(80);
-      expect(await page.getByTestId('sweep-status').textContent()).toContain(`${kept} of 80`);
+      expect(kept).toBeLessThan(200);
+      expect(await page.getByTestId('sweep-status').textContent()).toContain(`${kept} of 200`);
       const chart = await page.getByTestId('chart-sweep').evaluate((e) => e.outerHTML);
       expect(chart).not.toContain('Running…');
       expect(chart).toContain('>speed<');

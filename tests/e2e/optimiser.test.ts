@@ -153,18 +153,32 @@ describe('optimiser in Chromium', () => {
       expect(await status(page)).toMatch(/paused/);
       await page.getByTestId('optimise-pause').click();
       await new Promise((r) => setTimeout(r, 500));
-      const active = Number(await page.getByTestId('optimise-status').getAttribute('data-active-s'));
-      const wall = Number(await page.getByTestId('optimise-status').getAttribute('data-wall-s'));
-      expect(wall - active).toBeGreaterThan(2.3); // the pause is not counted
-      const m = /: (\d+) \/ \d+ trials · (\d+) trials\/s/.exec(await status(page))!;
-      expect(Number(m[2])).toBeGreaterThan(0.8 * (Number(m[1]) / active) - 1);
+      // One snapshot of the status line and the times it was computed from.
+      const snap = await page.getByTestId('optimise-status').evaluate((e) => ({ text: e.textContent ?? '', active: Number((e as HTMLElement).dataset.activeS),
+        wall: Number((e as HTMLElement).dataset.wallS) }));
+      expect(snap.wall - snap.active).toBeGreaterThan(2.3); // the pause is not counted
+      const m = /: (\d+) \/ \d+ trials · (\d+) trials\/s/.exec(snap.text)!;
+      expect(Math.abs(Number(m[2]) - Number(m[1]) / snap.active)).toBeLessThanOrEqual(0.51); // the rate is over the active time (shown rounded)
       // Stop while paused: the search wakes up to stop, and keeps its best.
       await page.getByTestId('optimise-pause').click();
       await page.getByTestId('optimise-stop').click();
       await untilStatus(page, /^Stopped after \d+ trials; best so far/);
       expect(await page.getByTestId('optimise-start').isEnabled()).toBe(true);
 
+      // Pause holds phase 1 too (its random gaits go to the workers in chunks).
       await page.locator('#opt-from').selectOption('random');
+      await page.locator('#opt-random').fill('2000');
+      await page.getByTestId('optimise-start').click();
+      await untilStatus(page, /^random gaits: [1-9]/);
+      await page.getByTestId('optimise-pause').click();
+      await new Promise((r) => setTimeout(r, 500)); // the chunk in flight lands
+      const held = await status(page);
+      await new Promise((r) => setTimeout(r, 1000));
+      expect(await status(page)).toBe(held);
+      expect(held).toMatch(/paused/);
+      await page.getByTestId('optimise-stop').click();
+      await untilStatus(page, /^Stopped/);
+
       await page.locator('#opt-random').fill('0');
       await page.getByTestId('optimise-start').click();
       await page.waitForFunction(() => /Random gaits N/.test(document.querySelector('[data-testid="errors"]')!.textContent ?? ''));
