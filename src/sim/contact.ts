@@ -1,18 +1,50 @@
 // The ground: the line y = 0, touched only at the links' contact points.
 // Normal: a spring-damper on the penetration depth that never pulls (the damper cannot hold a
 // foot down). Tangential: a spring-damper to a friction anchor laid where the point first touched;
-// when it would need more than μ·normal the point slips, and the anchor is dragged along so the
-// spring carries exactly μ·normal (Coulomb stick-slip, as in the paper's lab simulator).
-// Forces are explicit: at 2000 N/m on a 3 g shin the contact period is ~7 ms, far above dt.
+// when it would need more than μ·normal the point slips at exactly μ·normal (Coulomb stick-slip,
+// as in the paper's lab simulator), and the anchor is dragged along without the spring ever
+// storing energy that no force put in (moveAnchors).
+//
+// Why the dampers are implicit. On a ~1 g foot the explicit damper d = 10 N·s/m is stable only for
+// dt < 2·m/d ≈ 2e-4 s: beyond it a resting creature gains energy and walks. As for the joint
+// dampers (joint-torques.ts), the damper is evaluated at the velocity the step produces,
+//   f = −k·y − d·v' = [−k·y − d·v] − dt·d·(P·a),   v' = v + dt·P·a,
+// where a is the body's spatial acceleration and P the row mapping it to the point's acceleration
+// along the direction (normal: P = (rx, 0, 1); tangential: (−ry, 1, 0), r the point from O). The
+// −dt·d·P·a term moves to the left-hand side of the body's equation as the rank-1 spatial inertia
+// dt·d·PᵀP (dynamics.ts, pass 1): the ABA stays O(n), symmetric positive definite, allocation-free.
+// The springs stay explicit: with the damper implicit and the damper-to-spring ratio d/k of the
+// ground, semi-implicit Euler is stable for every mode while dt < 2·d/k (10 ms here), whatever the
+// mass, and an explicit spring does not bleed energy the way an implicit one would.
+//
+// The inequalities (fn ≥ 0, |ft| ≤ μ·fn) are kept exactly by a small active-set loop (step.ts):
+//   1. updateContacts chooses each touching point's mode from the explicit estimate: FREE (the
+//      spring-damper would pull: no force), STICK (implicit normal and tangential dampers) or SLIP
+//      (implicit normal, friction guessed at μ times the explicit normal);
+//   2. forwardDynamics solves with those modes;
+//   3. resolveContacts computes the forces actually applied. A normal force below zero makes the
+//      point FREE; a stick force beyond μ·fn, or a slip guess that no longer equals μ·fn, FROZEN:
+//      its force becomes the constant (±μ·fn, fn) of this solve. If anything changed, solve again.
+// A point only moves from an implicit mode to FREE or FROZEN, so the loop ends within nContact + 1
+// solves (usually 1, 2 when something slips). Reported forces are the applied ones.
 import type { Model } from './model.ts';
 import type { State } from './state.ts';
 
-export function updateContacts(m: Model, s: State): void {
+export const CONTACT_OFF = 0; // above the ground line
+export const CONTACT_FREE = 1; // below it, but spring + damper would pull: no force
+export const CONTACT_STICK = 2; // implicit normal and tangential dampers
+export const CONTACT_SLIP = 3; // implicit normal damper, friction μ·(explicit normal)
+export const CONTACT_FROZEN = 4; // a constant force (±μ·fn, fn) fixed by an earlier solve
+
+/** Stage 1: contact points, modes, explicit forces and implicit coefficients (dt·d) for this step. */
+export function updateContacts(m: Model, s: State, dt: number): void {
   const nc = m.nContact;
   const k = m.groundK, d = m.groundD, kt = m.groundKt, dtan = m.groundDt, mu = m.friction;
+  const cN = dt * d, cT = dt * dtan;
   const x0 = s.q[0], y0 = s.q[1];
   const cosA = s.cosA, sinA = s.sinA, ox = s.ox, oy = s.oy, v = s.v;
   const on = s.contactOn, anchor = s.contactAnchor, fxs = s.contactFx, fys = s.contactFy;
+  const mode = s.contactMode, ex = s.contactEx, ey = s.contactEy, ct = s.contactCt, cn = s.contactCn;
   const cBody = m.contactBody, cX = m.contactX, cY = m.contactY, rxs = s.contactRx, rys = s.contactRy;
   for (let i = 0; i < nc; i++) {
     const b = cBody[i];
@@ -22,11 +54,12 @@ export function updateContacts(m: Model, s: State): void {
     const ry = oy[b] + sn * lx + cs * ly;
     rxs[i] = rx;
     rys[i] = ry;
+    fxs[i] = 0;
+    fys[i] = 0;
     const y = y0 + ry;
     if (y >= 0) {
       on[i] = 0;
-      fxs[i] = 0;
-      fys[i] = 0;
+      mode[i] = CONTACT_OFF;
       continue;
     }
     const x = x0 + rx;
@@ -38,15 +71,93 @@ export function updateContacts(m: Model, s: State): void {
     const w = v[3 * b];
     const vx = v[3 * b + 1] - w * ry;
     const vy = v[3 * b + 2] + w * rx;
-    let fn = -k * y - d * vy;
-    if (fn < 0) fn = 0;
-    let ft = -kt * (x - anchor[i]) - dtan * vx;
-    const cap = mu * fn;
-    if (ft > cap || ft < -cap) {
-      ft = ft > 0 ? cap : -cap;
-      anchor[i] = x + ft / kt;
+    const fn = -k * y - d * vy;
+    if (fn <= 0) {
+      // The damper lets go, and the anchor with it: an unloaded point keeps no tangential spring.
+      mode[i] = CONTACT_FREE;
+      anchor[i] = x;
+      continue;
     }
-    fxs[i] = ft;
-    fys[i] = fn;
+    const ft = -kt * (x - anchor[i]) - dtan * vx;
+    const cap = mu * fn;
+    ey[i] = fn;
+    cn[i] = cN;
+    if (ft > cap || ft < -cap) {
+      mode[i] = CONTACT_SLIP;
+      ex[i] = ft > 0 ? cap : -cap;
+      ct[i] = 0;
+    } else {
+      mode[i] = CONTACT_STICK;
+      ex[i] = ft;
+      ct[i] = cT;
+    }
+  }
+}
+
+/**
+ * Stage 3, after a forward-dynamics solve: the forces actually applied, written into contactFx/Fy.
+ * Returns true when a mode changed and the dynamics must be solved again; on the last call it
+ * moves the anchors of slipping points.
+ */
+export function resolveContacts(m: Model, s: State): boolean {
+  const nc = m.nContact, mu = m.friction;
+  const a = s.a, cBody = m.contactBody, rxs = s.contactRx, rys = s.contactRy;
+  const mode = s.contactMode, ex = s.contactEx, ey = s.contactEy, ct = s.contactCt, cn = s.contactCn;
+  const fxs = s.contactFx, fys = s.contactFy;
+  let again = false;
+  for (let i = 0; i < nc; i++) {
+    const md = mode[i];
+    if (md < CONTACT_STICK) continue; // OFF, FREE: no force (contactFx/Fy already 0)
+    let fx = ex[i], fy = ey[i];
+    if (md !== CONTACT_FROZEN) {
+      const t = 3 * cBody[i], a0 = a[t];
+      const rx = rxs[i], ry = rys[i];
+      fy -= cn[i] * (rx * a0 + a[t + 2]);
+      if (md === CONTACT_STICK) fx -= ct[i] * (a[t + 1] - ry * a0);
+      if (fy < 0) {
+        // The implicit damper would pull: this point carries nothing.
+        mode[i] = CONTACT_FREE;
+        s.contactAnchor[i] = s.q[0] + rx;
+        again = true;
+        continue;
+      }
+      const cap = mu * fy;
+      if (md === CONTACT_SLIP ? fy !== ey[i] : fx > cap || fx < -cap) {
+        // Slipping: the friction is exactly μ·fn (sign of the would-be stick force or of the
+        // guess), with fn from this solve, both now constant.
+        fx = fx > 0 ? cap : -cap;
+        mode[i] = CONTACT_FROZEN;
+        ex[i] = fx;
+        ey[i] = fy;
+        ct[i] = 0;
+        cn[i] = 0;
+        again = true;
+      }
+    }
+    fxs[i] = fx;
+    fys[i] = fy;
+  }
+  if (!again) moveAnchors(m, s);
+  return again;
+}
+
+/**
+ * A slipping point's anchor. The spring is loaded only by the point's own motion (the stretch that
+ * integration adds), as a bristle is; a slip only ever unloads it: its force is cut to at most the
+ * friction μ·fn, and to zero if it pulls against the friction. So the spring never holds energy
+ * that no force put in. (Before, the anchor was laid so that the spring alone carried μ·fn: a fast
+ * touchdown, its anchor just laid at the point, stored ½(μ·fn)²/kt at once and released it later.)
+ */
+function moveAnchors(m: Model, s: State): void {
+  const nc = m.nContact, kt = m.groundKt;
+  const mode = s.contactMode, rxs = s.contactRx, anchor = s.contactAnchor, fxs = s.contactFx, x0 = s.q[0];
+  for (let i = 0; i < nc; i++) {
+    if (mode[i] !== CONTACT_FROZEN && mode[i] !== CONTACT_SLIP) continue;
+    const x = x0 + rxs[i];
+    const ft = fxs[i];
+    let fs = -kt * (x - anchor[i]);
+    if (ft >= 0) fs = fs < 0 ? 0 : fs > ft ? ft : fs;
+    else fs = fs > 0 ? 0 : fs < ft ? ft : fs;
+    anchor[i] = x + fs / kt;
   }
 }

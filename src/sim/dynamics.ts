@@ -14,10 +14,11 @@
 // The root is a free 3-DOF body: with O at its frame origin its motion subspace is the identity,
 // so its spatial acceleration solves IA₀·a₀ = −pA₀, and the classical acceleration of its origin
 // is a₀ + ω ẑ × v (the spatial acceleration at a fixed point is not a point's acceleration).
+import { CONTACT_STICK } from './contact.ts';
 import type { Model } from './model.ts';
 import type { State } from './state.ts';
 
-/** Computes q̈ from the current kinematics, joint torques (tauExp, cImpl) and contact forces. */
+/** Computes q̈ (and every body's spatial acceleration a) from the current kinematics, joint torques (tauExp, cImpl) and contact modes. */
 export function forwardDynamics(m: Model, s: State): void {
   const n = m.nBody;
   const parent = m.parent, mass = m.mass, inertia = m.inertia;
@@ -25,7 +26,8 @@ export function forwardDynamics(m: Model, s: State): void {
   const IA = s.IA, pA = s.pA, U = s.U, D = s.D, u = s.u, c = s.c, a = s.a;
   const g = m.gravity;
   const cImpl = s.cImpl, tauExp = s.tauExp;
-  const nc = m.nContact, cBody = m.contactBody, cFx = s.contactFx, cFy = s.contactFy, cRx = s.contactRx, cRy = s.contactRy;
+  const nc = m.nContact, cBody = m.contactBody, cMode = s.contactMode, cRx = s.contactRx, cRy = s.contactRy;
+  const cEx = s.contactEx, cEy = s.contactEy, cCt = s.contactCt, cCn = s.contactCn;
 
   // Pass 1: rigid-body inertias and bias forces, velocity-product accelerations.
   for (let b = 0; b < n; b++) {
@@ -52,14 +54,23 @@ export function forwardDynamics(m: Model, s: State): void {
       c[3 * b + 2] = (-vx + w * py[b]) * wq;
     }
   }
-  // External contact forces: (rx·fy − ry·fx, fx, fy) about O.
+  // Ground contacts (contact.ts): the explicit force (rx·fy − ry·fx, fx, fy) about O, and the
+  // implicit dampers' rank-1 inertias ct·PxᵀPx + cn·PyᵀPy with Px = (−ry, 1, 0), Py = (rx, 0, 1).
   for (let i = 0; i < nc; i++) {
-    const fx = cFx[i], fy = cFy[i];
-    if (fx === 0 && fy === 0) continue;
-    const b = 3 * cBody[i];
-    pA[b] -= cRx[i] * fy - cRy[i] * fx;
-    pA[b + 1] -= fx;
-    pA[b + 2] -= fy;
+    if (cMode[i] < CONTACT_STICK) continue;
+    const fx = cEx[i], fy = cEy[i], rx = cRx[i], ry = cRy[i];
+    const b = cBody[i], t = 3 * b;
+    pA[t] -= rx * fy - ry * fx;
+    pA[t + 1] -= fx;
+    pA[t + 2] -= fy;
+    const ct = cCt[i], cn = cCn[i];
+    if (ct === 0 && cn === 0) continue;
+    const o = 6 * b;
+    IA[o] += ct * ry * ry + cn * rx * rx;
+    IA[o + 1] -= ct * ry;
+    IA[o + 2] += cn * rx;
+    IA[o + 3] += ct;
+    IA[o + 5] += cn;
   }
 
   // Pass 2, leaves to root: articulated inertias and bias forces.

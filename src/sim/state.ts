@@ -20,8 +20,14 @@ export interface State {
   // contacts
   readonly contactOn: Uint8Array; // (nContact) 1 while below the ground line
   readonly contactAnchor: Float64Array; // m, (nContact) world x of the friction anchor
-  readonly contactFx: Float64Array; // N, (nContact) ground force on the point
+  readonly contactFx: Float64Array; // N, (nContact) ground force on the point, as applied over the step
   readonly contactFy: Float64Array;
+  // contact scratch (contact.ts): mode, explicit force and implicit coefficients of this step
+  readonly contactMode: Uint8Array; // (nContact) CONTACT_OFF | _FREE | _STICK | _SLIP | _FROZEN
+  readonly contactEx: Float64Array; // N, (nContact) explicit part of the ground force
+  readonly contactEy: Float64Array;
+  readonly contactCt: Float64Array; // kg, (nContact) implicit tangential coefficient dt·d_t
+  readonly contactCn: Float64Array; // kg, (nContact) implicit normal coefficient dt·d
   readonly contactRx: Float64Array; // m, (nContact) point relative to O
   readonly contactRy: Float64Array;
 
@@ -62,6 +68,8 @@ export function createState(model: Model): State {
     contactOn: new Uint8Array(model.nContact), contactAnchor: f(model.nContact),
     contactFx: f(model.nContact), contactFy: f(model.nContact),
     contactRx: f(model.nContact), contactRy: f(model.nContact),
+    contactMode: new Uint8Array(model.nContact), contactEx: f(model.nContact), contactEy: f(model.nContact),
+    contactCt: f(model.nContact), contactCn: f(model.nContact),
     effort: 0, work: f(n),
     angle: f(n), cosA: f(n), sinA: f(n), ox: f(n), oy: f(n), px: f(n), py: f(n), cx: f(n), cy: f(n), v: f(3 * n),
     tauExp: f(n), cImpl: f(n), c: f(3 * n), IA: f(6 * n), pA: f(3 * n), U: f(3 * n), D: f(n), u: f(n), a: f(3 * n), sincos: f(2),
@@ -89,6 +97,11 @@ export function resetState(model: Model, s: State): void {
   s.contactAnchor.fill(0);
   s.contactFx.fill(0);
   s.contactFy.fill(0);
+  s.contactMode.fill(0);
+  s.contactEx.fill(0);
+  s.contactEy.fill(0);
+  s.contactCt.fill(0);
+  s.contactCn.fill(0);
   s.effort = 0;
   s.work.fill(0);
 }

@@ -1,11 +1,12 @@
 // One step of the simulator, as a named sequence of stages:
-//   forward:   kinematics → controller targets → joint torques → ground contacts → dynamics (q̈)
+//   forward:   kinematics → controller targets → joint torques → ground contacts → dynamics (q̈),
+//              re-solved while a contact changes mode
 //   integrate: q̇ += dt·q̈ (with the implicit joint terms), applied torques and metrics, q += dt·q̇,
 //              controller clock.
 // The two halves are separate so that a trace can sample the state together with the torque and
 // target applied over the following step.
 import { advanceController, updateTargets, type Controller } from './controller.ts';
-import { updateContacts } from './contact.ts';
+import { resolveContacts, updateContacts } from './contact.ts';
 import { forwardDynamics } from './dynamics.ts';
 import { updateJointTorques } from './joint-torques.ts';
 import { updateKinematics } from './kinematics.ts';
@@ -16,8 +17,9 @@ export function forward(m: Model, s: State, ctrl: Controller | null, dt: number)
   updateKinematics(m, s);
   if (ctrl) updateTargets(m, s, ctrl);
   updateJointTorques(m, s, dt);
-  updateContacts(m, s);
+  updateContacts(m, s, dt);
   forwardDynamics(m, s);
+  while (resolveContacts(m, s)) forwardDynamics(m, s); // the contact active set (contact.ts)
   // The torque actually applied over the step is the implicit one, τ = tauExp − cImpl·q̈.
   const torque = s.torque, tauExp = s.tauExp, cImpl = s.cImpl, qdd = s.qdd;
   for (let b = 1; b < m.nBody; b++) torque[b] = tauExp[b] - cImpl[b] * qdd[2 + b];
