@@ -5,7 +5,7 @@ import { forwardDynamics } from '../../src/sim/dynamics.ts';
 import type { CreatureFile, GaitFile } from '../../src/formats/types.ts';
 
 const cheetah = JSON.parse(readFileSync('public/creatures/cheetah.json', 'utf8')) as CreatureFile;
-const gait = JSON.parse(readFileSync('tests/fixtures/cheetah-stiff-back.gait.json', 'utf8')) as GaitFile;
+const gait = JSON.parse(readFileSync('tests/fixtures/cheetah-stiff-back-2.gait.json', 'utf8')) as GaitFile;
 
 function stiffBack(kd: number): CreatureFile {
   const c = structuredClone(cheetah);
