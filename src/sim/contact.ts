@@ -26,7 +26,8 @@
 //      point FREE; a stick force beyond μ·fn, or a slip guess that no longer equals μ·fn, FROZEN:
 //      its force becomes the constant (±μ·fn, fn) of this solve. If anything changed, solve again.
 // A point only moves from an implicit mode to FREE or FROZEN, so the loop ends within nContact + 1
-// solves (usually 1, 2 when something slips). Reported forces are the applied ones.
+// solves (usually 1, 2 when something slips; a point on the root only reruns the last two ABA
+// stages). Reported forces are the applied ones.
 import type { Model } from './model.ts';
 import type { State } from './state.ts';
 
@@ -54,12 +55,12 @@ export function updateContacts(m: Model, s: State, dt: number): void {
     const ry = oy[b] + sn * lx + cs * ly;
     rxs[i] = rx;
     rys[i] = ry;
-    fxs[i] = 0;
-    fys[i] = 0;
     const y = y0 + ry;
     if (y >= 0) {
       on[i] = 0;
       mode[i] = CONTACT_OFF;
+      fxs[i] = 0;
+      fys[i] = 0;
       continue;
     }
     const x = x0 + rx;
@@ -76,6 +77,8 @@ export function updateContacts(m: Model, s: State, dt: number): void {
       // The damper lets go, and the anchor with it: an unloaded point keeps no tangential spring.
       mode[i] = CONTACT_FREE;
       anchor[i] = x;
+      fxs[i] = 0;
+      fys[i] = 0;
       continue;
     }
     const ft = -kt * (x - anchor[i]) - dtan * vx;
@@ -94,51 +97,76 @@ export function updateContacts(m: Model, s: State, dt: number): void {
   }
 }
 
+export const RESOLVED = 0; // every force final
+export const RESOLVE_ROOT = 1; // only the root's contacts changed: dynamics.accelerations suffices
+export const RESOLVE_ALL = 2; // solve the dynamics again (forwardDynamics)
+
 /**
  * Stage 3, after a forward-dynamics solve: the forces actually applied, written into contactFx/Fy.
- * Returns true when a mode changed and the dynamics must be solved again; on the last call it
- * moves the anchors of slipping points.
+ * Returns what must be solved again when a mode changed (RESOLVE_ROOT: only points on the root
+ * changed, and their new terms are patched into its articulated inertia and bias, which pass 2
+ * does not propagate further); on RESOLVED, moves the anchors of slipping points.
  */
-export function resolveContacts(m: Model, s: State): boolean {
+export function resolveContacts(m: Model, s: State): number {
   const nc = m.nContact, mu = m.friction;
   const a = s.a, cBody = m.contactBody, rxs = s.contactRx, rys = s.contactRy;
   const mode = s.contactMode, ex = s.contactEx, ey = s.contactEy, ct = s.contactCt, cn = s.contactCn;
   const fxs = s.contactFx, fys = s.contactFy;
-  let again = false;
+  let again = RESOLVED, slipping = false;
   for (let i = 0; i < nc; i++) {
     const md = mode[i];
-    if (md < CONTACT_STICK) continue; // OFF, FREE: no force (contactFx/Fy already 0)
+    if (md < CONTACT_STICK) continue; // OFF, FREE: no force (contactFx/Fy set to 0 in updateContacts)
     let fx = ex[i], fy = ey[i];
     if (md !== CONTACT_FROZEN) {
-      const t = 3 * cBody[i], a0 = a[t];
+      const b = cBody[i], t = 3 * b, a0 = a[t];
       const rx = rxs[i], ry = rys[i];
       fy -= cn[i] * (rx * a0 + a[t + 2]);
       if (md === CONTACT_STICK) fx -= ct[i] * (a[t + 1] - ry * a0);
-      if (fy < 0) {
-        // The implicit damper would pull: this point carries nothing.
-        mode[i] = CONTACT_FREE;
-        s.contactAnchor[i] = s.q[0] + rx;
-        again = true;
-        continue;
-      }
       const cap = mu * fy;
-      if (md === CONTACT_SLIP ? fy !== ey[i] : fx > cap || fx < -cap) {
-        // Slipping: the friction is exactly μ·fn (sign of the would-be stick force or of the
-        // guess), with fn from this solve, both now constant.
-        fx = fx > 0 ? cap : -cap;
-        mode[i] = CONTACT_FROZEN;
-        ex[i] = fx;
-        ey[i] = fy;
+      if (fy < 0 || (md === CONTACT_SLIP ? fy !== ey[i] : fx > cap || fx < -cap)) {
+        // fy < 0: the implicit damper would pull, so this point carries nothing (FREE). Otherwise
+        // it slips: the friction is exactly μ·fn (sign of the would-be stick force or of the
+        // guess), with fn from this solve, both now constant (FROZEN).
+        let nx = 0, ny = 0;
+        if (fy < 0) {
+          mode[i] = CONTACT_FREE;
+          s.contactAnchor[i] = s.q[0] + rx;
+        } else {
+          nx = fx > 0 ? cap : -cap;
+          ny = fy;
+          mode[i] = CONTACT_FROZEN;
+        }
+        if (b === 0 && again !== RESOLVE_ALL) {
+          patchRoot(s, rx, ry, nx - ex[i], ny - ey[i], -ct[i], -cn[i]);
+          again = RESOLVE_ROOT;
+        } else again = RESOLVE_ALL;
+        ex[i] = nx;
+        ey[i] = ny;
         ct[i] = 0;
         cn[i] = 0;
-        again = true;
+        fx = nx;
+        fy = ny;
       }
     }
+    if (mode[i] >= CONTACT_SLIP) slipping = true;
     fxs[i] = fx;
     fys[i] = fy;
   }
-  if (!again) moveAnchors(m, s);
+  if (again === RESOLVED && slipping) moveAnchors(m, s);
   return again;
+}
+
+/** Adds a change (dEx, dEy, dCt, dCn) of a root contact's terms to the root's articulated quantities. */
+function patchRoot(s: State, rx: number, ry: number, dEx: number, dEy: number, dCt: number, dCn: number): void {
+  const IA = s.IA, pA = s.pA;
+  pA[0] -= rx * dEy - ry * dEx;
+  pA[1] -= dEx;
+  pA[2] -= dEy;
+  IA[0] += dCt * ry * ry + dCn * rx * rx;
+  IA[1] -= dCt * ry;
+  IA[2] += dCn * rx;
+  IA[3] += dCt;
+  IA[5] += dCn;
 }
 
 /**

@@ -14,7 +14,6 @@
 // The root is a free 3-DOF body: with O at its frame origin its motion subspace is the identity,
 // so its spatial acceleration solves IA₀·a₀ = −pA₀, and the classical acceleration of its origin
 // is a₀ + ω ẑ × v (the spatial acceleration at a fixed point is not a point's acceleration).
-import { CONTACT_STICK } from './contact.ts';
 import type { Model } from './model.ts';
 import type { State } from './state.ts';
 
@@ -57,7 +56,7 @@ export function forwardDynamics(m: Model, s: State): void {
   // Ground contacts (contact.ts): the explicit force (rx·fy − ry·fx, fx, fy) about O, and the
   // implicit dampers' rank-1 inertias ct·PxᵀPx + cn·PyᵀPy with Px = (−ry, 1, 0), Py = (rx, 0, 1).
   for (let i = 0; i < nc; i++) {
-    if (cMode[i] < CONTACT_STICK) continue;
+    if (cMode[i] < 2) continue; // CONTACT_OFF, CONTACT_FREE (a literal: the hot loop need not load the import)
     const fx = cEx[i], fy = cEy[i], rx = cRx[i], ry = cRy[i];
     const b = cBody[i], t = 3 * b;
     pA[t] -= rx * fy - ry * fx;
@@ -86,9 +85,9 @@ export function forwardDynamics(m: Model, s: State): void {
     U[t] = U0;
     U[t + 1] = U1;
     U[t + 2] = U2;
-    D[b] = Db;
-    u[b] = ub;
     const inv = 1 / Db;
+    D[b] = inv; // kept as 1/D: pass 3 multiplies instead of dividing again
+    u[b] = ub;
     // Ia = IA − U·Uᵀ/D; pa = pA + Ia·c + U·u/D
     const a00 = i00 - U0 * U0 * inv, a01 = i01 - U0 * U1 * inv, a02 = i02 - U0 * U2 * inv;
     const a11 = i11 - U1 * U1 * inv, a12 = i12 - U1 * U2 * inv, a22 = i22 - U2 * U2 * inv;
@@ -106,6 +105,17 @@ export function forwardDynamics(m: Model, s: State): void {
     pA[pt + 2] += pA[t + 2] + a12 * c1 + a22 * c2 + U2 * k;
   }
 
+  accelerations(m, s);
+}
+
+/**
+ * The last two stages alone: root acceleration and pass 3, from the articulated inertias and bias
+ * forces already in s. A change to the root's own external terms (its contacts) needs no more,
+ * since pass 2 only carries a body's quantities to its parent (contact.ts, resolveContacts).
+ */
+export function accelerations(m: Model, s: State): void {
+  const n = m.nBody, parent = m.parent;
+  const v = s.v, px = s.px, py = s.py, qdd = s.qdd, IA = s.IA, pA = s.pA, U = s.U, D = s.D, u = s.u, c = s.c, a = s.a;
   // Root: solve the symmetric 3×3 system IA₀·a₀ = −pA₀ by Cramer's rule (it is SPD and tiny).
   {
     const i00 = IA[0], i01 = IA[1], i02 = IA[2], i11 = IA[3], i12 = IA[4], i22 = IA[5];
@@ -130,7 +140,7 @@ export function forwardDynamics(m: Model, s: State): void {
     const t = 3 * b, pt = 3 * parent[b];
     const sx = py[b], sy = -px[b];
     const e0 = a[pt], e1 = a[pt + 1] + c[t + 1], e2 = a[pt + 2] + c[t + 2];
-    const acc = (u[b] - (U[t] * e0 + U[t + 1] * e1 + U[t + 2] * e2)) / D[b];
+    const acc = (u[b] - (U[t] * e0 + U[t + 1] * e1 + U[t + 2] * e2)) * D[b];
     qdd[2 + b] = acc;
     a[t] = e0 + acc;
     a[t + 1] = e1 + sx * acc;

@@ -53,7 +53,7 @@ export interface State {
   readonly IA: Float64Array; // (6·nBody) articulated inertia, symmetric: 00 01 02 11 12 22
   readonly pA: Float64Array; // (3·nBody) articulated bias force
   readonly U: Float64Array; // (3·nBody) IA·S
-  readonly D: Float64Array; // (nBody) Sᵀ·IA·S + cImpl
+  readonly D: Float64Array; // (nBody) 1/(Sᵀ·IA·S + cImpl), the inverse of the joint's articulated inertia
   readonly u: Float64Array; // (nBody) τ − Sᵀ·pA
   readonly a: Float64Array; // (3·nBody) spatial acceleration
   readonly sincos: Float64Array; // (2) scratch for fmath.sincos
