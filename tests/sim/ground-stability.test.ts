@@ -93,8 +93,8 @@ describe('a slipping contact', () => {
     const expected = 1 / (2 * mu * 9.81);
     expect(Math.abs(maxX - expected) / expected).toBeLessThan(0.01);
     // What remains in the anchor springs at the stop is what the slide's own motion put there, at
-    // most μ·fn per corner, so the box gives back less than the give μ·m·g/(2·kt) (0.12 mm), and
-    // about half of it (an underdamped rebound on the ground springs).
+    // most μ·fn per corner, so the box gives back about the springs' give μ·m·g/(2·kt) (0.12 mm;
+    // measured 0.13 mm, the overshoot of an underdamped rebound), not more.
     const give = (mu * mass * 9.81) / (2 * m.groundKt);
     expect(maxX - s.q[0]).toBeLessThan(1.2 * give);
     expect(Math.abs(s.qd[0])).toBeLessThan(1e-9); // and then it is still
