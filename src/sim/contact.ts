@@ -17,7 +17,7 @@
 // ground, semi-implicit Euler is stable for every mode while dt < 2·d/k (10 ms here), whatever the
 // mass, and an explicit spring does not bleed energy the way an implicit one would.
 //
-// The inequalities (fn ≥ 0, |ft| ≤ μ·fn) are kept exactly by a small active-set loop (step.ts):
+// The inequalities (fn ≥ 0, |ft| ≤ μ·fn) are kept exactly by a small active-set loop:
 //   1. updateContacts chooses each touching point's mode from the explicit estimate: FREE (the
 //      spring-damper would pull: no force), STICK (implicit normal and tangential dampers) or SLIP
 //      (implicit normal, friction guessed at μ times the explicit normal);
@@ -27,7 +27,7 @@
 //      its force becomes the constant (±μ·fn, fn) of this solve. If anything changed, solve again.
 // A point only moves from an implicit mode to FREE or FROZEN, so the loop ends within nContact + 1
 // solves (usually 1, 2 when something slips; a point on the root only reruns the last two ABA
-// stages). Reported forces are the applied ones.
+// stages; dynamics.settleContacts runs the loop). Reported forces are the applied ones.
 import type { Model } from './model.ts';
 import type { State } from './state.ts';
 

@@ -14,6 +14,7 @@
 // The root is a free 3-DOF body: with O at its frame origin its motion subspace is the identity,
 // so its spatial acceleration solves IA₀·a₀ = −pA₀, and the classical acceleration of its origin
 // is a₀ + ω ẑ × v (the spatial acceleration at a fixed point is not a point's acceleration).
+import { RESOLVE_ALL, resolveContacts } from './contact.ts';
 import type { Model } from './model.ts';
 import type { State } from './state.ts';
 
@@ -145,5 +146,16 @@ export function accelerations(m: Model, s: State): void {
     a[t] = e0 + acc;
     a[t + 1] = e1 + sx * acc;
     a[t + 2] = e2 + sy * acc;
+  }
+}
+
+/**
+ * After forwardDynamics: checks the contact forces actually applied (contact.ts) and solves again
+ * while a contact changes mode, in full or, when only the root's contacts changed, the last stages.
+ */
+export function settleContacts(m: Model, s: State): void {
+  for (let r = resolveContacts(m, s); r !== 0; r = resolveContacts(m, s)) {
+    if (r === RESOLVE_ALL) forwardDynamics(m, s);
+    else accelerations(m, s);
   }
 }

@@ -6,8 +6,8 @@
 // The two halves are separate so that a trace can sample the state together with the torque and
 // target applied over the following step.
 import { advanceController, updateTargets, type Controller } from './controller.ts';
-import { resolveContacts, updateContacts } from './contact.ts';
-import { accelerations, forwardDynamics } from './dynamics.ts';
+import { updateContacts } from './contact.ts';
+import { forwardDynamics, settleContacts } from './dynamics.ts';
 import { updateJointTorques } from './joint-torques.ts';
 import { updateKinematics } from './kinematics.ts';
 import { JOINT_ACTUATED, type Model } from './model.ts';
@@ -19,11 +19,7 @@ export function forward(m: Model, s: State, ctrl: Controller | null, dt: number)
   updateJointTorques(m, s, dt);
   updateContacts(m, s, dt);
   forwardDynamics(m, s);
-  // The contact active set (contact.ts): solve again while a contact changes mode.
-  for (let r = resolveContacts(m, s); r !== 0; r = resolveContacts(m, s)) {
-    if (r === 2) forwardDynamics(m, s); // RESOLVE_ALL
-    else accelerations(m, s);
-  }
+  settleContacts(m, s); // the contact active set: solve again while a contact changes mode
   // The torque actually applied over the step is the implicit one, τ = tauExp − cImpl·q̈.
   const torque = s.torque, tauExp = s.tauExp, cImpl = s.cImpl, qdd = s.qdd;
   for (let b = 1; b < m.nBody; b++) torque[b] = tauExp[b] - cImpl[b] * qdd[2 + b];
