@@ -45,8 +45,8 @@ describe('trust verdict', () => {
     expect(r.steps[0].single.score).toBeGreaterThan(0.05); // it does hop
   });
 
-  it('the hop at T = 170 ms (the chaotic band of its bifurcation diagram) is chaotic', () => {
-    const fast = { ...hop, durations: hop.durations.map(() => 0.17 / 3) };
+  it('the hop at T = 150 ms (in the chaotic band of its bifurcation diagram) is chaotic', () => {
+    const fast = { ...hop, durations: hop.durations.map(() => 0.15 / 3) };
     const r = assessTrust(luxo, fast, { members: 4, duration: 2 });
     expect(r.verdict).toBe('chaotic');
     expect(r.period).toBeNull();

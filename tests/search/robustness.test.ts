@@ -12,7 +12,7 @@ import { compile } from '../../src/sim/index.ts';
 
 const luxo = JSON.parse(readFileSync('public/creatures/luxo.json', 'utf8'));
 const hop: GaitFile = JSON.parse(readFileSync('public/gaits/luxo-hop.json', 'utf8'));
-const chaotic: GaitFile = { ...hop, durations: hop.durations.map(() => 0.17 / 3) }; // docs/analysis.md: the hop's chaotic band
+const chaotic: GaitFile = { ...hop, durations: hop.durations.map(() => 0.15 / 3) }; // the hop at T = 150 ms: chaotic under the implicit ground (170 ms now flips it)
 const TRUST = { members: 2, duration: 1.5 };
 
 describe('finalists', () => {
