@@ -7,6 +7,7 @@ import path from 'node:path';
 import { bandAcrossRuns } from '../charts/quantiles.ts';
 import { lineChartSvg, type Series } from '../charts/line-chart-svg.ts';
 import { experimentSettings, experimentSpec, runExperiment, type ExperimentResult } from '../search/experiments.ts';
+import { DEFAULT_ENSEMBLE, MAX_MEMBERS } from '../search/evaluation.ts';
 import { createInlineEvaluator, type Evaluator } from '../search/evaluator.ts';
 import { createNodePool } from '../search/node-pool.ts';
 import { parseFlags, positiveInteger, positiveNumber } from './args.ts';
@@ -15,17 +16,24 @@ import { loadCreature } from './simulate.ts';
 import { progressLine } from './progress.ts';
 
 export const EXPERIMENT_USAGE = `usage: windup experiment fig6|fig7 [--out DIR] [--workers W] [--seed N] [--dt S] [--extras on|off] [--runs R] [--trials N] [--creature FILE]
+         [--objective single|ensemble] [--ensemble M]
 Defaults: --out docs/experiments, one worker per core, seed 1, dt 2e-4 s (each run's final best is re-scored at dt/4
 and the agreement reported), the optimisers beyond the paper as extra lines, the paper's runs and trials
-(fig6: 6 × 500, fig7: 12 × 500), the bounder.`;
+(fig6: 6 × 500, fig7: 12 × 500), the bounder, objective single (the paper's one nominal trial; ensemble: the mean
+over M = ${DEFAULT_ENSEMBLE.members} perturbed starts with racing, as synth's default).`;
 
 export async function experimentCommand(argv: readonly string[]): Promise<string> {
   const [name, ...rest] = argv;
   if (name !== 'fig6' && name !== 'fig7') throw new UserError(`experiment: expected fig6 or fig7 (got ${name === undefined ? 'nothing' : `"${name}"`})`);
   const f = parseFlags(rest, {
     out: { value: 'DIR' }, workers: { value: 'W' }, seed: { value: 'N' }, dt: { value: 'S' }, extras: { value: 'on|off' },
-    runs: { value: 'R' }, trials: { value: 'N' }, creature: { value: 'FILE' },
+    runs: { value: 'R' }, trials: { value: 'N' }, creature: { value: 'FILE' }, objective: { value: 'single|ensemble' }, ensemble: { value: 'M' },
   });
+  if (f.objective && f.objective !== 'single' && f.objective !== 'ensemble') throw new UserError(`--objective: must be single or ensemble (got "${f.objective}")`);
+  const objective = f.objective === 'ensemble' ? 'ensemble' : 'single';
+  if (f.ensemble && objective !== 'ensemble') throw new UserError('--ensemble: needs --objective ensemble');
+  const members = f.ensemble ? positiveInteger('ensemble', f.ensemble) : DEFAULT_ENSEMBLE.members;
+  if (members > MAX_MEMBERS) throw new UserError(`--ensemble: must be at most ${MAX_MEMBERS} (got ${members})`);
   if (f.extras && f.extras !== 'on' && f.extras !== 'off') throw new UserError(`--extras: must be on or off (got "${f.extras}")`);
   const creature = loadCreature(f.creature ?? 'public/creatures/bounder.json', '--creature');
   const seed = f.seed ? positiveInteger('seed', f.seed) : 1;
@@ -33,7 +41,7 @@ export async function experimentCommand(argv: readonly string[]): Promise<string
   const spec = experimentSpec(name, f.extras !== 'off');
   if (f.runs) spec.runs = positiveInteger('runs', f.runs);
   if (f.trials) spec.trials = positiveInteger('trials', f.trials);
-  const settings = experimentSettings(creature, seed, dt);
+  const settings = experimentSettings(creature, seed, dt, objective, members);
   const job = { creature, space: settings.space, trial: settings.trial };
   const workers = f.workers ? Number(f.workers) : undefined;
   if (workers !== undefined && !(Number.isInteger(workers) && workers >= 0)) throw new UserError('--workers: must be an integer ≥ 0');
@@ -54,7 +62,8 @@ export async function experimentCommand(argv: readonly string[]): Promise<string
   }
   const files = writeExperiment(dir, result, creature.name, seed);
   return JSON.stringify({ experiment: name, creature: creature.name, seconds: +result.seconds.toFixed(2), trials: result.trials,
-    trialsPerSecond: +(result.trials / result.seconds).toFixed(1), workers: ev.workers, dtCheck: result.dtCheck, final: finalTable(result), files });
+    trialsPerSecond: +(result.trials / result.seconds).toFixed(1), workers: ev.workers, objective, members: objective === 'ensemble' ? members : 1,
+    steps: result.steps, dtCheck: result.dtCheck, final: finalTable(result), files });
 }
 
 /** Improvement after every trial, per run, for one line. */
@@ -91,6 +100,6 @@ function writeExperiment(dir: string, r: ExperimentResult, creatureName: string,
     : `Fig. 7: single vs multiple changes, ${creatureName}, ${r.spec.runs} runs × ${r.spec.trials} trials (median, quartiles)`;
   writeFileSync(svg, lineChartSvg({ title, xLabel: 'trial', yLabel: 'improvement in distance in 4 s (m)', series }));
   writeFileSync(json, JSON.stringify({ experiment: name, creature: creatureName, seed, appVersion: APP_VERSION, runs: r.spec.runs, trials: r.spec.trials,
-    seconds: r.seconds, dtCheck: r.dtCheck, starts: r.starts, final: finalTable(r) }, null, 2) + '\n');
+    seconds: r.seconds, objective: r.objective, dtCheck: r.dtCheck, starts: r.starts, final: finalTable(r) }, null, 2) + '\n');
   return [csv, svg, json];
 }

@@ -5,6 +5,7 @@ import type { CreatureFile } from '../formats/types.ts';
 import { serialiseGait } from '../formats/index.ts';
 import { createInlineEvaluator, type Evaluator } from '../search/evaluator.ts';
 import { createNodePool } from '../search/node-pool.ts';
+import { DEFAULT_ENSEMBLE, MAX_MEMBERS } from '../search/evaluation.ts';
 import { defaultSettings, STRATEGIES, synthesise, type Strategy, type SynthSettings } from '../search/synth.ts';
 import { parseFlags, positiveInteger, positiveNumber } from './args.ts';
 import { UserError } from './errors.ts';
@@ -14,12 +15,14 @@ import { progressLine } from './progress.ts';
 export const SYNTH_USAGE = `usage: windup synth --creature FILE [--seed N] [--random N] [--keep K] [--trials N]
          [--strategy ${STRATEGIES.join('|')}] [--changes K] [--delta F] [--t0 T] [--sigma F] [--lambda L]
          [--restarts R] [--poses N] [--duration-per-pose S] [--timing fixed|period|durations] [--interpolation hold|linear]
-         [--metric distance|distance-per-effort] [--fall-guard on|off] [--max-turn DEG] [--robust N]
+         [--metric distance|distance-per-effort] [--fall-guard on|off] [--max-turn DEG]
+         [--objective ensemble|single] [--ensemble M] [--race on|off] [--robust N (= --ensemble N)]
          [--trial-duration S] [--dt S] [--workers W] [--out GAIT]
 Defaults: seed 1, random 100, keep 5, trials 500, strategy random-delta, changes 1, delta 0.5 (of each range),
 t0 0.05 (score units), sigma 0.2, lambda 4, restarts 1, poses 4 (Luxo 3), duration-per-pose 0.08 s (Luxo 0.12),
-timing fixed, hold, metric distance, fall guard off, robust 1 (nominal start only), trial 4 s, the creature's dt,
-one worker per core.`;
+timing fixed, hold, metric distance, fall guard off, objective ensemble (the mean over M = ${DEFAULT_ENSEMBLE.members} perturbed
+starts, odd ones at dt/${DEFAULT_ENSEMBLE.dtDivisor}; M ≤ ${MAX_MEMBERS}), race on, trial 4 s, the creature's dt, one worker per core.
+--objective single is the paper's one nominal trial.`;
 
 const FLAGS = {
   creature: { required: true, value: 'FILE' }, seed: { value: 'N' }, random: { value: 'N' }, keep: { value: 'K' },
@@ -27,7 +30,7 @@ const FLAGS = {
   sigma: { value: 'F' }, lambda: { value: 'L' }, restarts: { value: 'R' }, poses: { value: 'N' },
   'duration-per-pose': { value: 'S' }, timing: { value: 'fixed|period|durations' }, interpolation: { value: 'hold|linear' },
   metric: { value: 'distance|distance-per-effort' }, 'fall-guard': { value: 'on|off' }, 'max-turn': { value: 'DEG' },
-  robust: { value: 'N' }, 'trial-duration': { value: 'S' }, dt: { value: 'S' }, workers: { value: 'W' }, out: { value: 'GAIT' },
+  robust: { value: 'N' }, objective: { value: 'ensemble|single' }, ensemble: { value: 'M' }, race: { value: 'on|off' }, 'trial-duration': { value: 'S' }, dt: { value: 'S' }, workers: { value: 'W' }, out: { value: 'GAIT' },
 };
 
 function oneOf<T extends string>(flag: string, text: string, options: readonly T[]): T {
@@ -63,15 +66,30 @@ export function parseSynthFlags(argv: readonly string[]): { creature: CreatureFi
   if (f.metric) s.trial.metric = oneOf('metric', f.metric, ['distance', 'distance-per-effort'] as const);
   if (f['fall-guard']) s.trial.fallGuard = oneOf('fall-guard', f['fall-guard'], ['on', 'off'] as const) === 'on';
   if (f['max-turn']) s.trial.maxRootTurnDeg = positiveNumber('max-turn', f['max-turn'], 3600);
-  if (f.robust) {
-    const n = positiveInteger('robust', f.robust);
-    if (n > 1) s.trial.robust = { starts: n, jointDeg: 0.5, rootVelocity: 0.01, seed: s.seed };
-  }
+  parseObjective(f, s);
   if (f['trial-duration']) s.trial.duration = positiveNumber('trial-duration', f['trial-duration'], 3600);
   if (f.dt) s.trial.dt = positiveNumber('dt', f.dt, 0.01);
   if (s.restarts > s.keep) s.keep = s.restarts;
   const workers = f.workers ? integer('workers', f.workers, 0) : null;
   return { creature, settings: s, workers, out: f.out ?? null };
+}
+
+/** --objective, --ensemble M (or its old name --robust N), --race: the objective, seeded by --seed. */
+function parseObjective(f: Record<string, string>, s: SynthSettings): void {
+  if (f.robust && f.ensemble) throw new UserError('--robust: is the old name of --ensemble; give one of them');
+  const objective = f.objective ? oneOf('objective', f.objective, ['ensemble', 'single'] as const) : 'ensemble';
+  const flag = f.ensemble ? 'ensemble' : 'robust';
+  const text = f.ensemble ?? f.robust;
+  const members = text === undefined ? DEFAULT_ENSEMBLE.members : integer(flag, text, 1);
+  if (members > MAX_MEMBERS) throw new UserError(`--${flag}: must be at most ${MAX_MEMBERS} (got ${members})`);
+  if (objective === 'single') {
+    if (text !== undefined) throw new UserError(`--${flag}: needs --objective ensemble (the single objective has one trial)`);
+    if (f.race) throw new UserError('--race: needs --objective ensemble (the single objective has nothing to race)');
+    delete s.trial.ensemble;
+    return;
+  }
+  const race = f.race ? oneOf('race', f.race, ['on', 'off'] as const) === 'on' : DEFAULT_ENSEMBLE.race;
+  s.trial.ensemble = { ...DEFAULT_ENSEMBLE, members, race, seed: s.seed };
 }
 
 export async function synthCommand(argv: readonly string[]): Promise<string> {
@@ -95,7 +113,8 @@ export async function synthCommand(argv: readonly string[]): Promise<string> {
       }
     }
     return JSON.stringify({
-      score: r.score, objective: r.objective, randomBestScore: r.randomBestScore, trials: r.trials, failedTrials: r.failedTrials, fellTrials: r.fellTrials,
+      score: r.score, objective: r.objective, objectiveStandardError: r.objectiveStandardError, members: r.members,
+      randomBestScore: r.randomBestScore, trials: r.trials, failedTrials: r.failedTrials, fellTrials: r.fellTrials,
       seconds: +seconds.toFixed(3), trialsPerSecond: +(r.trials / seconds).toFixed(1), workers: ev.workers, out,
       robustness: { halfDtScore: r.robustness.halfDtScore, perturbed: r.robustness.perturbed },
       modes: r.modes.map((m) => m.score),

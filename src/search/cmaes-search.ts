@@ -2,7 +2,7 @@
 // are scored as one batch. It starts at the given gait with a step of `sigma` of each range.
 import { Cmaes } from './cmaes.ts';
 import type { Evaluator } from './evaluator.ts';
-import { record, type Scored, type SearchRun, type TrialRecord } from './modify-and-test.ts';
+import { emptyRun, record, type Scored, type SearchRun, type TrialRecord } from './modify-and-test.ts';
 import { stream } from './rng.ts';
 import type { Space } from './space.ts';
 
@@ -15,7 +15,7 @@ export interface CmaesSettings {
 
 export async function cmaesSearch(ev: Evaluator, space: Space, start: Scored, s: CmaesSettings, seed: number, run: number,
   onTrial?: (t: number, rec: TrialRecord) => void): Promise<SearchRun> {
-  const out: SearchRun = { best: { x: Float64Array.from(start.x), score: start.score }, history: [], failedTrials: 0, fellTrials: 0 };
+  const out: SearchRun = emptyRun(start);
   const es = new Cmaes({ lower: space.lower, upper: space.upper, mean: start.x, sigma: s.sigma, lambda: s.lambda, random: stream(seed, 'cmaes', run) });
   for (let t = 0; t < s.trials; ) {
     const xs = es.ask();

@@ -15,19 +15,44 @@ export interface RobustStarts {
   seed: number; // perturbation k draws from stream(seed, 'start', k): the same starts for every point
 }
 
+/**
+ * The ensemble objective: a candidate's score is the mean over `members` perturbed starts, member k
+ * starting from perturbation k (common random numbers: the same starts for every candidate of a
+ * run) and running at the trial's dt when k is even and at dt / `dtDivisor` when k is odd, so that
+ * knife-edge events decided by the O(dt) error are averaged too. Plain data (the app fills it in).
+ */
+export interface EnsembleSettings {
+  members: number; // M, default 8 (CLI --ensemble M, at most 256)
+  jointDeg: number; // each joint's initial angle moves by up to ± this, deg; default 0.5
+  rootVelocity: number; // the initial forward velocity moves by up to ± this, m/s; default 0.01
+  seed: number; // member k's perturbation draws from stream(seed, 'start', k)
+  dtDivisor: number; // odd members run at dt / dtDivisor; default 2.5
+  race: boolean; // modify-and-test stops scoring a candidate once it cannot beat the incumbent; default true
+}
+
+export const DEFAULT_ENSEMBLE: Omit<EnsembleSettings, 'seed'> = { members: 8, jointDeg: 0.5, rootVelocity: 0.01, dtDivisor: 2.5, race: true };
+export const MAX_MEMBERS = 256;
+
 export interface TrialSettings {
   duration: number; // s, default in the CLI 4
   dt?: number; // s, default the creature's
   metric: Metric;
   fallGuard: boolean; // fail when a fragile link touches the ground
   maxRootTurnDeg?: number; // fail when the root turns further than this
-  robust?: RobustStarts; // optimise the mean over perturbed starts instead of the nominal start
+  ensemble?: EnsembleSettings; // the ensemble objective; absent: the paper's single nominal trial
+  robust?: RobustStarts; // legacy (`--robust N`): the mean over N perturbed starts, all at dt; ignored with `ensemble`
 }
 
 export interface EvalJob {
   creature: CreatureFile;
   space: SpaceSpec;
   trial: TrialSettings;
+}
+
+/** One member of a point's objective: evaluators take these as tasks beside whole points. */
+export interface MemberTask {
+  x: Float64Array;
+  member: number; // 0 ≤ member < memberCount(job.trial)
 }
 
 export interface EvalResult {
@@ -38,6 +63,10 @@ export interface EvalResult {
   fell: boolean;
   reason: string | null;
   steps: number;
+  members?: number; // members the score averages (absent: one trial)
+  standardError?: number; // of the mean over members, score units
+  memberScores?: number[]; // each member's score (a failed one as 0), in member order
+  raced?: boolean; // modify-and-test stopped early: `score` is the mean over the `members` evaluated
 }
 
 /** Effort below which distance-per-effort is not meaningful (a gait that barely moves a joint). */
@@ -71,31 +100,80 @@ export class Evaluation {
     });
   }
 
-  evaluate(x: ArrayLike<number>): EvalResult {
+  /** Member k of the objective, one trial (see EnsembleSettings). */
+  member(x: ArrayLike<number>, k: number): EvalResult {
     const t = this.job.trial;
-    if (!t.robust || t.robust.starts <= 1) return toResult(this.trial(x), t.metric);
-    // The mean over perturbed starts; a start that fails counts as a score of 0 (and the point is
-    // marked failed only if every start failed), so that one unlucky start does not hide a gait.
-    let sum = 0, distance = 0, effort = 0, steps = 0, failures = 0, falls = 0;
-    let reason: string | null = null;
-    for (let k = 0; k < t.robust.starts; k++) {
-      const r = this.trial(x, k);
-      steps += r.steps;
-      if (r.failed) {
-        failures++;
-        if (r.fell) falls++;
-        reason ??= r.reason;
-        continue;
-      }
-      sum += scoreOf(r, t.metric);
-      distance += r.distance;
-      effort += r.effort;
+    if (t.ensemble) {
+      const e = t.ensemble;
+      const dt = t.dt ?? this.model.dt;
+      return toResult(this.perturbedTrial(x, e, k, k % 2 === 0 ? dt : dt / e.dtDivisor), t.metric);
     }
-    const n = t.robust.starts;
-    const allFailed = failures === n;
-    return { score: allFailed ? -Infinity : sum / n, distance: distance / n, effort: effort / n,
-      failed: allFailed, fell: allFailed && falls === n, reason, steps };
+    if (t.robust && t.robust.starts > 1) return toResult(this.trial(x, k), t.metric);
+    return toResult(this.trial(x), t.metric);
   }
+
+  evaluate(x: ArrayLike<number>): EvalResult {
+    const n = memberCount(this.job.trial);
+    const rs: EvalResult[] = [];
+    for (let k = 0; k < n; k++) rs.push(this.member(x, k));
+    return combineMembers(rs, n);
+  }
+
+  private perturbedTrial(x: ArrayLike<number>, p: Omit<RobustStarts, 'starts'>, k: number, dt: number): TrialResult {
+    const { posesDeg, durations } = decode(this.space, x);
+    const ctrl = controllerFromDegrees(this.model, posesDeg, durations, this.job.space.interpolation === 'linear');
+    const t = this.job.trial;
+    return runTrial(this.model, ctrl, {
+      duration: t.duration, dt, state: this.state, fallGuard: t.fallGuard, maxRootTurnDeg: t.maxRootTurnDeg,
+      onStart: (s) => perturbStart(this.model, s, p, k),
+    });
+  }
+}
+
+/** Members in a point's objective: 1 for the single nominal trial. */
+export function memberCount(t: TrialSettings): number {
+  if (t.ensemble) return t.ensemble.members;
+  return t.robust && t.robust.starts > 1 ? t.robust.starts : 1;
+}
+
+/** A member's contribution to the mean: a member that failed counts as 0. */
+export function memberValue(r: EvalResult): number {
+  return r.failed ? 0 : r.score;
+}
+
+/**
+ * The mean over the first `rs.length` of `total` members (all of them for a full evaluation), with
+ * its standard error. A member that fails counts as a score of 0 and the point is marked failed
+ * only if every member failed, so that one unlucky start does not hide a gait. Every backend calls
+ * this, in member order, so sums round identically everywhere.
+ */
+export function combineMembers(rs: readonly EvalResult[], total: number): EvalResult {
+  if (total === 1 && rs.length === 1) return rs[0]; // the paper's single trial, unchanged
+  const n = rs.length;
+  let sum = 0, distance = 0, effort = 0, steps = 0, failures = 0, falls = 0;
+  let reason: string | null = null;
+  const memberScores: number[] = [];
+  for (const r of rs) {
+    steps += r.steps;
+    memberScores.push(memberValue(r));
+    if (r.failed) {
+      failures++;
+      if (r.fell) falls++;
+      reason ??= r.reason;
+      continue;
+    }
+    sum += r.score;
+    distance += r.distance;
+    effort += r.effort;
+  }
+  const mean = sum / n;
+  let ss = 0;
+  for (const v of memberScores) ss += (v - mean) * (v - mean);
+  const standardError = n > 1 ? Math.sqrt(ss / (n - 1) / n) : 0;
+  const allFailed = failures === n;
+  return { score: allFailed ? -Infinity : mean, distance: distance / n, effort: effort / n,
+    failed: allFailed, fell: allFailed && falls === n, reason, steps, members: n, standardError, memberScores,
+    ...(n < total ? { raced: true } : {}) };
 }
 
 function toResult(r: TrialResult, metric: Metric): EvalResult {
@@ -103,7 +181,7 @@ function toResult(r: TrialResult, metric: Metric): EvalResult {
 }
 
 /** Nudges the initial joint angles and forward velocity, deterministically for start k. */
-export function perturbStart(model: Model, s: State, p: RobustStarts, k: number): void {
+export function perturbStart(model: Model, s: State, p: Omit<RobustStarts, 'starts'>, k: number): void {
   const rng = stream(p.seed, 'start', k);
   const a = (p.jointDeg * Math.PI) / 180;
   for (let b = 1; b < model.nBody; b++) s.q[2 + b] += uniform(rng, -a, a);

@@ -6,7 +6,7 @@
 // the paper (annealing, CMA-ES, (1+λ)) run as extra lines on the same starts.
 import type { CreatureFile } from '../formats/types.ts';
 import { compile } from '../sim/model.ts';
-import { Evaluation, type EvalJob, scoreOf } from './evaluation.ts';
+import { DEFAULT_ENSEMBLE, Evaluation, type EvalJob } from './evaluation.ts';
 import type { Evaluator } from './evaluator.ts';
 import { generateAndTest } from './generate-and-test.ts';
 import type { SearchRun } from './modify-and-test.ts';
@@ -66,6 +66,8 @@ export interface ExperimentResult {
    */
   dtCheck: { dt: number; quarterDt: number; finals: Agreement; starts: Agreement };
   trials: number;
+  steps: number; // simulated steps of every run (phase 2; with the ensemble, every member scored)
+  objective: 'single' | 'ensemble';
   seconds: number;
 }
 
@@ -92,7 +94,7 @@ export async function runExperiment(ev: Evaluator, creature: CreatureFile, spec:
   const dt = base.trial.dt ?? creature.simulation.dt;
   const fine = new Evaluation({ ...job, trial: { ...job.trial, dt: dt / 4 } });
   const relDiff = (x: Float64Array, score: number) => {
-    const fineScore = scoreOf(fine.trial(x), base.trial.metric);
+    const fineScore = fine.evaluate(x).score; // the same objective (single trial or ensemble) at a quarter of the step
     return Math.abs(score - fineScore) / Math.max(Math.abs(fineScore), 1e-9);
   };
   return {
@@ -100,12 +102,19 @@ export async function runExperiment(ev: Evaluator, creature: CreatureFile, spec:
     dtCheck: { dt, quarterDt: dt / 4,
       finals: agreement(runs.map(({ result }) => relDiff(result.best.x, result.best.score))),
       starts: agreement(starts.map((s) => relDiff(s.modes[0].x, s.modes[0].score))) },
-    trials: total + spec.runs * startRandom, seconds: (performance.now() - t0) / 1000,
+    trials: total + spec.runs * startRandom, steps: runs.reduce((a, r) => a + r.result.steps, 0),
+    objective: base.trial.ensemble ? 'ensemble' : 'single', seconds: (performance.now() - t0) / 1000,
   };
 }
 
-export function experimentSettings(creature: CreatureFile, seed: number, dt: number): SynthSettings {
+/**
+ * The experiments' settings: the paper's single nominal trial by default ("as in the paper"), or
+ * the ensemble objective with `members` members (racing on, as in synthesis).
+ */
+export function experimentSettings(creature: CreatureFile, seed: number, dt: number, objective: 'single' | 'ensemble' = 'single',
+  members = DEFAULT_ENSEMBLE.members): SynthSettings {
   const s = defaultSettings(creature, { seed });
-  s.trial = { ...s.trial, dt };
+  const { ensemble, ...trial } = s.trial;
+  s.trial = objective === 'ensemble' ? { ...trial, dt, ensemble: { ...ensemble!, members } } : { ...trial, dt };
   return s;
 }

@@ -3,7 +3,7 @@
 // best of the batch replaces the current gait if it is better. The trial budget counts every
 // candidate, so it compares fairly with the sequential climb.
 import type { Evaluator } from './evaluator.ts';
-import { record, type Scored, type SearchRun, type TrialRecord } from './modify-and-test.ts';
+import { emptyRun, record, type Scored, type SearchRun, type TrialRecord } from './modify-and-test.ts';
 import { stream } from './rng.ts';
 import type { Space } from './space.ts';
 import { propose, type StepSettings } from './step-rules.ts';
@@ -16,7 +16,7 @@ export interface OnePlusLambdaSettings extends StepSettings {
 
 export async function onePlusLambda(ev: Evaluator, space: Space, start: Scored, s: OnePlusLambdaSettings, seed: number, run: number,
   onTrial?: (t: number, rec: TrialRecord) => void): Promise<SearchRun> {
-  const out: SearchRun = { best: { x: Float64Array.from(start.x), score: start.score }, history: [], failedTrials: 0, fellTrials: 0 };
+  const out: SearchRun = emptyRun(start);
   let current = out.best;
   for (let t = 0, gen = 0; t < s.trials; gen++) {
     const k = Math.min(s.lambda, s.trials - t);

@@ -4,11 +4,11 @@
 // once, then one task at a time; batches from concurrent callers (independent runs) share the
 // queue, which keeps every worker busy. A worker that dies is replaced and its task retried once,
 // then reported failed; the rest goes on.
-import { abortError, type EvaluateOptions, type Evaluator } from './evaluator.ts';
-import type { EvalJob, EvalResult } from './evaluation.ts';
+import { abortError, evaluateByMembers, type EvaluateOptions, type Evaluator, type Task as EvalTask } from './evaluator.ts';
+import type { EvalJob, EvalResult, MemberTask } from './evaluation.ts';
 import type { FromWorker, ToWorker } from './protocol.ts';
 
-export interface WorkerLike<J = EvalJob, T = Float64Array, R = EvalResult> {
+export interface WorkerLike<J = EvalJob, T = MemberTask, R = EvalResult> {
   post(message: ToWorker<J, T>, transfer?: ArrayBuffer[]): void;
   onMessage(listener: (message: FromWorker<R>) => void): void;
   /** Called once if the worker dies (crash, exit, load error), with why. */
@@ -19,6 +19,7 @@ export interface WorkerLike<J = EvalJob, T = Float64Array, R = EvalResult> {
 interface Task<T, R> {
   id: number;
   x: T;
+  priority: number;
   attempts: number;
   done: (r: R) => void;
 }
@@ -42,6 +43,8 @@ export class TaskPool<J, T, R> {
   private closed = false;
   /** Workers that died and were replaced, for reports. */
   deaths = 0;
+  /** Tasks that workers finished, including any whose batch was cancelled (for reports of wasted speculation). */
+  completed = 0;
   private startFailures = 0;
   private broken: string | null = null;
 
@@ -63,6 +66,7 @@ export class TaskPool<J, T, R> {
     else {
       const task = slot.task;
       slot.task = null;
+      if (task) this.completed++;
       if (task && m.type === 'result' && m.id === task.id) task.done(m.result);
       else if (task && m.type === 'error') task.done(this.failed(`error in the worker: ${m.message}`, task.x));
     }
@@ -100,25 +104,32 @@ export class TaskPool<J, T, R> {
       if (!slot.ready || slot.task || this.queue.length === 0) continue;
       const task = this.queue.shift()!;
       slot.task = task;
+      // The caller keeps its array; a copy is transferred.
       if (task.x instanceof Float64Array) {
-        const copy = Float64Array.from(task.x) as T & Float64Array; // the caller keeps its array; the copy is transferred
+        const copy = Float64Array.from(task.x) as T & Float64Array;
         slot.worker.post({ type: 'eval', id: task.id, x: copy }, [copy.buffer as ArrayBuffer]);
+      } else if (isMemberTask(task.x)) {
+        const copy = Float64Array.from(task.x.x);
+        slot.worker.post({ type: 'eval', id: task.id, x: { x: copy, member: task.x.member } as T }, [copy.buffer as ArrayBuffer]);
       } else {
         slot.worker.post({ type: 'eval', id: task.id, x: task.x });
       }
     }
   }
 
-  run(xs: readonly T[], options: EvaluateOptions = {}): Promise<R[]> {
+  /** Runs a batch; `onTaskDone(i)` is told when task i finishes (for callers that group tasks). */
+  run(xs: readonly T[], options: EvaluateOptions = {}, onTaskDone?: (index: number) => void): Promise<R[]> {
     if (this.closed) return Promise.reject(new Error(this.broken ?? 'pool is closed'));
     const { signal, onProgress } = options;
+    const priority = options.priority ?? Infinity;
     if (signal?.aborted) return Promise.reject(abortError());
     return new Promise((resolve, reject) => {
       const results = new Array<R>(xs.length);
       let done = 0;
-      const mine: Task<T, R>[] = xs.map((x, i) => ({ id: this.nextId++, x, attempts: 0, done: (r: R) => {
+      const mine: Task<T, R>[] = xs.map((x, i) => ({ id: this.nextId++, x, priority, attempts: 0, done: (r: R) => {
         results[i] = r;
         done++;
+        onTaskDone?.(i);
         onProgress?.(done, xs.length);
         if (done === xs.length) {
           signal?.removeEventListener('abort', abort);
@@ -136,7 +147,11 @@ export class TaskPool<J, T, R> {
       };
       signal?.addEventListener('abort', abort, { once: true });
       if (xs.length === 0) resolve([]);
-      this.queue.push(...mine);
+      // Lowest priority first, first come first within a priority: a speculative climb's next trial
+      // goes ahead of the trials after it.
+      let at = this.queue.length;
+      while (at > 0 && this.queue[at - 1].priority > priority) at--;
+      this.queue.splice(at, 0, ...mine);
       this.dispatch();
     });
   }
@@ -148,13 +163,17 @@ export class TaskPool<J, T, R> {
   }
 }
 
-/** The search's pool: points in, scores out. */
-export class WorkerPool extends TaskPool<EvalJob, Float64Array, EvalResult> implements Evaluator {
-  constructor(job: EvalJob, spawn: () => WorkerLike, workers: number) {
-    super(job, spawn, workers, failedResult);
+function isMemberTask(x: unknown): x is MemberTask {
+  return typeof x === 'object' && x !== null && (x as MemberTask).x instanceof Float64Array && typeof (x as MemberTask).member === 'number';
+}
+
+/** The search's pool: points (split into their members, one trial per task) in, scores out. */
+export class WorkerPool extends TaskPool<EvalJob, MemberTask, EvalResult> implements Evaluator {
+  constructor(private readonly evalJob: EvalJob, spawn: () => WorkerLike, workers: number) {
+    super(evalJob, spawn, workers, failedResult);
   }
 
-  evaluate(xs: readonly Float64Array[], options: EvaluateOptions = {}): Promise<EvalResult[]> {
-    return this.run(xs, options);
+  evaluate(tasks: readonly EvalTask[], options: EvaluateOptions = {}): Promise<EvalResult[]> {
+    return evaluateByMembers(this.evalJob, tasks, options, (ms, o, onDone) => this.run(ms, { signal: o.signal, priority: o.priority }, onDone));
   }
 }

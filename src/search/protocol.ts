@@ -1,9 +1,9 @@
 // Messages between an evaluator pool and its workers: discriminated unions on `type`, with ids.
-// The job (creature file and settings) is sent once per worker; points go as transferred
-// Float64Array buffers; each reply carries the id of the point it scores.
-import type { EvalJob, EvalResult } from './evaluation.ts';
+// The job (creature file and settings) is sent once per worker; the search's tasks are (point,
+// member) pairs, the point a transferred Float64Array buffer; each reply carries its task's id.
+import type { EvalJob, EvalResult, MemberTask } from './evaluation.ts';
 
-export type ToWorker<J = EvalJob, T = Float64Array> =
+export type ToWorker<J = EvalJob, T = MemberTask> =
   | { type: 'init'; job: J }
   | { type: 'eval'; id: number; x: T };
 

@@ -4,7 +4,7 @@
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
 import { APP_VERSION } from '../version.ts';
 import { cmaesSearch } from './cmaes-search.ts';
-import type { EvalJob, Metric, TrialSettings } from './evaluation.ts';
+import { DEFAULT_ENSEMBLE, memberCount, type EvalJob, type Metric, type TrialSettings } from './evaluation.ts';
 import type { Evaluator } from './evaluator.ts';
 import { generateAndTest } from './generate-and-test.ts';
 import { modifyAndTest, type SearchRun, type TrialRecord } from './modify-and-test.ts';
@@ -29,8 +29,9 @@ export interface SynthSettings {
   sigma: number; // CMA-ES initial step, fraction of range, default 0.2
   lambda: number; // (1+λ) batch size, default 4 (a setting, not the worker count, so results never depend on it)
   restarts: number; // independent phase-2 runs from the best `restarts` modes, default 1
+  lookahead?: number; // modify-and-test trials scored at once (speculation), default workers + 1; never changes a result
   space: SpaceSpec;
-  trial: TrialSettings;
+  trial: TrialSettings; // the objective: trial.ensemble (default 8 members, racing on) or, without it, the single trial
 }
 
 export function defaultSettings(creature: CreatureFile, over: Partial<SynthSettings> = {}): SynthSettings {
@@ -39,7 +40,7 @@ export function defaultSettings(creature: CreatureFile, over: Partial<SynthSetti
     seed: 1, random: 100, keep: 5, trials: 500, strategy: 'random-delta', changes: 1, deltaStart: 0.5,
     anneal: { t0: 0.05, schedule: 'linear', tEnd: 0.0005 }, sigma: 0.2, lambda: 4, restarts: 1,
     space: { nState, interpolation: 'hold', duration: creature.name === 'Luxo' ? 0.12 : 0.08, timing: 'fixed' },
-    trial: { duration: 4, metric: 'distance' as Metric, fallGuard: false },
+    trial: { duration: 4, metric: 'distance' as Metric, fallGuard: false, ensemble: { ...DEFAULT_ENSEMBLE, seed: over.seed ?? 1 } },
     ...over,
   };
 }
@@ -47,7 +48,9 @@ export function defaultSettings(creature: CreatureFile, over: Partial<SynthSetti
 export interface SynthResult {
   gait: GaitFile;
   score: number; // the nominal score from the nominal start: what `windup simulate` reproduces
-  objective: number; // what the search maximised: the score, or with robust starts their mean
+  objective: number; // what the search maximised: the score, or the ensemble mean (or with legacy robust starts their mean)
+  objectiveStandardError: number; // of the ensemble mean (0 for the single trial)
+  members: number; // in the objective (1: the single trial)
   randomBestScore: number;
   modes: { score: number; gait: GaitFile }[];
   runs: SearchRun[];
@@ -86,14 +89,18 @@ export async function synthesise(ev: Evaluator, creature: CreatureFile, s: Synth
   let best = phase2[0];
   for (const run of phase2) if (run.best.score > best.best.score) best = run;
 
+  const members = memberCount(s.trial);
+  // The winner scored once more, in full: the same mean (every evaluation is deterministic) and its standard error.
+  const final = members > 1 ? (await ev.evaluate([best.best.x], { signal }))[0] : null;
+  const objectiveStandardError = final?.standardError ?? 0;
   const robustness = recheck(job, best.best.x, s.seed);
   const provenance = {
     metric: s.trial.metric, score: robustness.score, seed: s.seed, appVersion: APP_VERSION, createdBy: 'windup synth',
-    objective: best.best.score, randomBestScore, settings: settingsRecord(s), robustness,
+    objective: best.best.score, objectiveStandardError, randomBestScore, settings: settingsRecord(s), robustness,
   };
   const gait = toGaitFile(space, creature.name, best.best.x, { provenance });
   return {
-    gait, score: robustness.score, objective: best.best.score, randomBestScore,
+    gait, score: robustness.score, objective: best.best.score, objectiveStandardError, members, randomBestScore,
     modes: phase1.modes.map((m) => ({ score: m.score, gait: toGaitFile(space, creature.name, m.x) })),
     runs: phase2, trials: s.random + total,
     failedTrials: phase1.failedTrials + phase2.reduce((a, r) => a + r.failedTrials, 0),
@@ -105,15 +112,17 @@ export async function synthesise(ev: Evaluator, creature: CreatureFile, s: Synth
 export function runStrategy(ev: Evaluator, space: ReturnType<typeof makeSpace>, start: { x: Float64Array; score: number }, s: SynthSettings,
   run: number, onTrial?: (t: number, rec: TrialRecord) => void, signal?: AbortSignal): Promise<SearchRun> {
   const step = { changes: s.changes, deltaStart: s.deltaStart };
+  const objective = { members: memberCount(s.trial), race: s.trial.ensemble?.race ?? false };
+  const modify = { ...step, trials: s.trials, objective, lookahead: s.lookahead, signal };
   switch (s.strategy) {
     case 'cmaes':
       return cmaesSearch(ev, space, start, { trials: s.trials, sigma: s.sigma, signal }, s.seed, run, onTrial);
     case 'one-plus-lambda':
       return onePlusLambda(ev, space, start, { ...step, rule: 'random-delta', trials: s.trials, lambda: Math.max(1, s.lambda), signal }, s.seed, run, onTrial);
     case 'anneal':
-      return modifyAndTest(ev, space, start, { ...step, rule: 'random-delta', trials: s.trials, anneal: s.anneal, signal }, s.seed, run, onTrial);
+      return modifyAndTest(ev, space, start, { ...modify, rule: 'random-delta', anneal: s.anneal }, s.seed, run, onTrial);
     default:
-      return modifyAndTest(ev, space, start, { ...step, rule: s.strategy, trials: s.trials, signal }, s.seed, run, onTrial);
+      return modifyAndTest(ev, space, start, { ...modify, rule: s.strategy }, s.seed, run, onTrial);
   }
 }
 

@@ -1,6 +1,6 @@
 // The whole of a worker's logic, shared by the Web Worker and worker_threads entry points: build
 // the job's state once on 'init', then answer each task. It only dispatches.
-import { Evaluation } from './evaluation.ts';
+import { Evaluation, type EvalJob, type MemberTask } from './evaluation.ts';
 import type { FromWorker, ToWorker } from './protocol.ts';
 
 export function makeTaskHandler<J, T, R>(init: (job: J) => (task: T) => R, post: (m: FromWorker<R>) => void): (m: ToWorker<J, T>) => void {
@@ -20,10 +20,10 @@ export function makeTaskHandler<J, T, R>(init: (job: J) => (task: T) => R, post:
   };
 }
 
-/** The search's worker: keep the job's compiled Evaluation, score each point. */
+/** The search's worker: keep the job's compiled Evaluation, run each (point, member) trial. */
 export function makeWorkerHandler(post: (m: FromWorker) => void): (m: ToWorker) => void {
-  return makeTaskHandler((job: import('./evaluation.ts').EvalJob) => {
+  return makeTaskHandler((job: EvalJob) => {
     const evaluation = new Evaluation(job);
-    return (x: Float64Array) => evaluation.evaluate(x);
+    return (t: MemberTask) => evaluation.member(t.x, t.member);
   }, post);
 }

@@ -23,9 +23,13 @@ describe('windup synth', () => {
       '--trial-duration', '1', '--workers', '1', '--out', out);
     expect(r.code).toBe(0);
     const summary = JSON.parse(r.stdout);
-    for (const key of ['score', 'randomBestScore', 'trials', 'failedTrials', 'seconds', 'trialsPerSecond', 'out']) expect(summary).toHaveProperty(key);
+    for (const key of ['score', 'objective', 'objectiveStandardError', 'randomBestScore', 'trials', 'failedTrials', 'seconds', 'trialsPerSecond', 'out']) {
+      expect(summary).toHaveProperty(key);
+    }
     expect(summary.trials).toBe(20);
-    expect(summary.score).toBeGreaterThanOrEqual(summary.randomBestScore);
+    expect(summary.members).toBe(8); // the ensemble objective by default
+    expect(summary.objectiveStandardError).toBeGreaterThan(0);
+    expect(summary.objective).toBeGreaterThanOrEqual(summary.randomBestScore); // both ensemble means
     expect(r.stderr).toMatch(/phase 2 \(random-delta\): 12\/12/); // progress with an ETA on stderr
     expect(r.stderr).toMatch(/ETA/);
     const creature = parseCreatureText(readFileSync(join(ROOT, 'public/creatures/luxo.json'), 'utf8'));
@@ -44,6 +48,14 @@ describe('windup synth', () => {
       [['--delta', '2'], '--delta: must be a number > 0 and ≤ 1'],
       [['--timing', 'sometimes'], '--timing: must be one of fixed, period, durations'],
       [['--metric', 'speed'], '--metric: must be one of distance, distance-per-effort'],
+      [['--ensemble', '0'], '--ensemble: must be an integer ≥ 1'],
+      [['--ensemble', '257'], '--ensemble: must be at most 256 (got 257)'],
+      [['--robust', '300'], '--robust: must be at most 256 (got 300)'],
+      [['--objective', 'best'], '--objective: must be one of ensemble, single'],
+      [['--objective', 'single', '--ensemble', '4'], '--ensemble: needs --objective ensemble'],
+      [['--objective', 'single', '--race', 'off'], '--race: needs --objective ensemble'],
+      [['--robust', '4', '--ensemble', '4'], '--robust: is the old name of --ensemble; give one of them'],
+      [['--race', 'maybe'], '--race: must be one of on, off'],
     ] as const;
     for (const [flags, message] of bad) {
       const r = windup('synth', '--creature', 'public/creatures/luxo.json', ...flags);
@@ -54,7 +66,30 @@ describe('windup synth', () => {
   });
 });
 
+describe('windup synth --objective single', () => {
+  it('is the paper\'s single trial: the objective is the nominal score', () => {
+    const r = windup('synth', '--creature', 'public/creatures/luxo.json', '--seed', '5', '--random', '6', '--trials', '6',
+      '--trial-duration', '0.5', '--workers', '0', '--objective', 'single');
+    expect(r.code).toBe(0);
+    const summary = JSON.parse(r.stdout);
+    expect(summary.members).toBe(1);
+    expect(summary.objective).toBe(summary.score);
+    expect(summary.objectiveStandardError).toBe(0);
+  });
+});
+
 describe('windup experiment', () => {
+  it('refuses --ensemble without the ensemble objective, and M beyond the limit', () => {
+    for (const [flags, message] of [[['--ensemble', '4'], '--ensemble: needs --objective ensemble'],
+      [['--objective', 'ensemble', '--ensemble', '999'], '--ensemble: must be at most 256 (got 999)'],
+      [['--objective', 'mean'], '--objective: must be single or ensemble']] as const) {
+      const r = windup('experiment', 'fig6', ...flags);
+      expect(r.code).toBe(2);
+      expect(r.stderr.trim().split('\n')).toHaveLength(1);
+      expect(r.stderr).toContain(message);
+    }
+  });
+
   it('fig6 writes the CSV, the SVG chart and a JSON summary', () => {
     const dir = join(tmp, 'exp');
     const r = windup('experiment', 'fig6', '--runs', '2', '--trials', '6', '--extras', 'off', '--out', dir, '--workers', '2');

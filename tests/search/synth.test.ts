@@ -11,9 +11,11 @@ import { APP_VERSION } from '../../src/version.ts';
 
 const luxo = JSON.parse(readFileSync('public/creatures/luxo.json', 'utf8'));
 
+/** Small budgets, the paper's single-trial objective (the ensemble has its own tests below and in ensemble.test.ts). */
 function small(over: Partial<SynthSettings> = {}): SynthSettings {
   const s = defaultSettings(luxo, { seed: 3, random: 16, keep: 3, trials: 40, ...over });
-  s.trial = { ...s.trial, duration: 1.5 };
+  const { ensemble: _ensemble, ...single } = s.trial;
+  s.trial = { ...single, duration: 1.5 };
   return s;
 }
 
@@ -65,6 +67,23 @@ describe('synthesis', () => {
     expect(replay.distance).toBe(r.score);
     expect(r.gait.provenance?.score).toBe(r.score);
     expect(r.objective).not.toBe(r.score);
+  });
+
+  it('defaults to the ensemble objective; it reports the mean and its standard error, and records a nominal score a replay reproduces', async () => {
+    const d = defaultSettings(luxo, { seed: 4 });
+    expect(d.trial.ensemble).toMatchObject({ members: 8, jointDeg: 0.5, rootVelocity: 0.01, dtDivisor: 2.5, race: true, seed: 4 });
+    const s = small({ random: 6, trials: 12 });
+    s.trial = { ...s.trial, duration: 0.8, ensemble: { ...d.trial.ensemble!, members: 4, seed: 3 } };
+    const r = await run(s, 2);
+    expect(r.members).toBe(4);
+    expect(r.objectiveStandardError).toBeGreaterThan(0);
+    expect(r.objective).not.toBe(r.score);
+    expect(r.gait.provenance).toMatchObject({ objective: r.objective, objectiveStandardError: r.objectiveStandardError });
+    const m = compile(luxo);
+    expect(runTrial(m, compileGait(m, r.gait), { duration: 0.8 }).distance).toBe(r.score);
+    const inline = await run(s, 0);
+    expect(inline.objective).toBe(r.objective);
+    expect(inline.runs[0].history).toEqual(r.runs[0].history);
   });
 
   it('reports distinct modes, not copies of one gait', () => {

@@ -1,0 +1,123 @@
+// The ensemble objective's figures (issue 8): the standard error of the ensemble mean for every
+// shipped gait at a few M (to choose the default), what racing costs against the single trial in
+// modify-and-test (simulated steps and wall time, same candidates), the 1 → 2 worker speed-up of
+// speculative modify-and-test (checking that the runs are bit-identical), and Fig. 6 at 1e-4 s.
+import { readdirSync, readFileSync } from 'node:fs';
+import { parseCreatureText, parseGaitText } from '../src/formats/index.ts';
+import { DEFAULT_ENSEMBLE, perturbStart, scoreOf, type EnsembleSettings } from '../src/search/evaluation.ts';
+import { createInlineEvaluator, type Evaluator } from '../src/search/evaluator.ts';
+import { experimentSettings, experimentSpec, runExperiment } from '../src/search/experiments.ts';
+import { generateAndTest } from '../src/search/generate-and-test.ts';
+import { modifyAndTest, type SearchRun } from '../src/search/modify-and-test.ts';
+import { createNodePool } from '../src/search/node-pool.ts';
+import { makeSpace } from '../src/search/space.ts';
+import type { SynthSettings } from '../src/search/synth.ts';
+import { compile, compileGait, runTrial } from '../src/sim/index.ts';
+
+const pub = (p: string) => new URL(`../public/${p}`, import.meta.url);
+
+/** SE/|mean| of every shipped gait's ensemble mean at M = 4, 8, 16, 32 (members are nested: M's members are the first M of 32). */
+export function gaitStandardErrors(ms = [4, 8, 16, 32]) {
+  const creatures = new Map<string, ReturnType<typeof parseCreatureText>>();
+  const rows = [];
+  for (const file of readdirSync(pub('gaits')).filter((f) => f.endsWith('.json')).sort()) {
+    const name = file.replace(/-.*$/, '');
+    if (!creatures.has(name)) creatures.set(name, parseCreatureText(readFileSync(pub(`creatures/${name}.json`), 'utf8')));
+    const c = creatures.get(name)!;
+    if (!c.ok) throw new Error(name);
+    const g = parseGaitText(readFileSync(pub(`gaits/${file}`), 'utf8'), c.value);
+    if (!g.ok) throw new Error(file);
+    const model = compile(c.value), ctrl = compileGait(model, g.value);
+    const e: EnsembleSettings = { ...DEFAULT_ENSEMBLE, seed: 1 };
+    const scores: number[] = [];
+    for (let k = 0; k < Math.max(...ms); k++) {
+      const r = runTrial(model, ctrl, { dt: k % 2 === 0 ? model.dt : model.dt / e.dtDivisor, onStart: (s) => perturbStart(model, s, e, k) });
+      scores.push(r.failed ? 0 : scoreOf(r, 'distance'));
+    }
+    const single = runTrial(model, ctrl, {}).distance;
+    const byM: Record<string, { mean: number; se: number; sePercent: number }> = {};
+    for (const m of ms) {
+      const v = scores.slice(0, m), mean = v.reduce((a, b) => a + b, 0) / m;
+      const se = Math.sqrt(v.reduce((a, b) => a + (b - mean) ** 2, 0) / (m - 1) / m);
+      byM[m] = { mean: +mean.toFixed(4), se: +se.toFixed(4), sePercent: +((100 * se) / Math.abs(mean)).toFixed(2) };
+    }
+    rows.push({ gait: file, single: +single.toFixed(4), byM });
+  }
+  return rows;
+}
+
+function bounderJob(members: number | null, dt = 1e-4) {
+  const c = parseCreatureText(readFileSync(pub('creatures/bounder.json'), 'utf8'));
+  if (!c.ok) throw new Error('bounder');
+  const s: SynthSettings = experimentSettings(c.value, 1, dt);
+  s.trial = { ...s.trial, ensemble: members === null ? undefined : { ...DEFAULT_ENSEMBLE, members, seed: 1 } };
+  return { creature: c.value, settings: s, job: { creature: c.value, space: s.space, trial: s.trial } };
+}
+
+async function climb(ev: Evaluator, members: number | null, x: Float64Array, trials: number, seed: number): Promise<{ run: SearchRun; seconds: number }> {
+  const { creature, settings } = bounderJob(members);
+  const space = makeSpace(compile(creature), settings.space);
+  const t0 = performance.now();
+  const run = await modifyAndTest(ev, space, { x, score: -Infinity }, {
+    rule: 'random-delta', changes: 1, deltaStart: 0.5, trials, objective: { members: members ?? 1, race: members !== null },
+  }, seed, 0);
+  return { run, seconds: (performance.now() - t0) / 1000 };
+}
+
+const same = (a: SearchRun, b: SearchRun) => a.best.score === b.best.score && a.steps === b.steps
+  && a.history.every((h, i) => h.score === b.history[i].score && h.accepted === b.history[i].accepted);
+
+/**
+ * Bounder, dt = 1e-4, `trials` random-delta trials from the best of 12 random gaits, for `starts`
+ * seeds: the ensemble with racing against the single trial (steps and wall time, one worker), and
+ * the ensemble with 1 and with 2 workers (wall time; histories must be bit-identical).
+ */
+export async function ensembleCost(trials = 100, starts = 2, members = DEFAULT_ENSEMBLE.members) {
+  const out = [];
+  for (let seed = 1; seed <= starts; seed++) {
+    const { creature, settings, job } = bounderJob(null);
+    const space = makeSpace(compile(creature), settings.space);
+    const inline = createInlineEvaluator(job);
+    const start = (await generateAndTest(inline, space, 12, 1, seed)).modes[0].x;
+    const one = createNodePool(job, { workers: 1 });
+    await one.evaluate([start]); // warm the worker
+    const single = await climb(one, null, start, trials, seed);
+    await one.close();
+    const ens = bounderJob(members).job;
+    const pools = { 1: createNodePool(ens, { workers: 1 }), 2: createNodePool(ens, { workers: 2 }) };
+    for (const p of Object.values(pools)) await p.evaluate([start]);
+    const e1 = await climb(pools[1], members, start, trials, seed);
+    const e2 = await climb(pools[2], members, start, trials, seed);
+    for (const p of Object.values(pools)) await p.close();
+    const e0 = await climb(createInlineEvaluator(ens), members, start, Math.min(trials, 30), seed);
+    const raced = e1.run.history.filter((h) => h.raced).length;
+    out.push({
+      seed, trials, members,
+      stepsRatioEnsembleToSingle: +(e1.run.steps / single.run.steps).toFixed(2),
+      wallRatioEnsembleToSingle1Worker: +(e1.seconds / single.seconds).toFixed(2),
+      singleSeconds1Worker: +single.seconds.toFixed(2), ensembleSeconds1Worker: +e1.seconds.toFixed(2), ensembleSeconds2Workers: +e2.seconds.toFixed(2),
+      speedup1to2Workers: +(e1.seconds / e2.seconds).toFixed(2),
+      bitIdentical1and2Workers: same(e1.run, e2.run),
+      bitIdenticalInThreadFirst30: e0.run.history.every((h, i) => h.score === e1.run.history[i].score),
+      raced, accepted: e1.run.history.filter((h) => h.accepted).length,
+      meanMembersPerCandidate: +(e1.run.history.reduce((a, h) => a + (h.members ?? 1), 0) / trials).toFixed(2),
+      singleBest: +single.run.best.score.toFixed(4), ensembleBest: +e1.run.best.score.toFixed(4),
+    });
+  }
+  return out;
+}
+
+/** Fig. 6 (3 lines × 6 runs × 500 trials) with the ensemble objective at dt = 1e-4 s: `runs` of the 6 runs, extrapolated ×6/runs. */
+export async function fig6Ensemble(runs = 2) {
+  const { creature, settings, job } = bounderJob(DEFAULT_ENSEMBLE.members);
+  const spec = experimentSpec('fig6', false);
+  spec.runs = runs;
+  const pool = createNodePool(job, { workers: 2 });
+  try {
+    const r = await runExperiment(pool, creature, spec, settings);
+    return { dt: 1e-4, members: DEFAULT_ENSEMBLE.members, runsMeasured: runs, trialsPerRun: spec.trials, seconds: +r.seconds.toFixed(1),
+      extrapolatedSecondsFor6Runs: +((r.seconds * 6) / runs).toFixed(1), label: `measured ${runs} of 6 runs per line, extrapolated ×${6 / runs}` };
+  } finally {
+    await pool.close();
+  }
+}
