@@ -85,20 +85,28 @@ export async function ensembleCost(trials = 100, starts = 2, members = DEFAULT_E
     await one.close();
     const ens = bounderJob(members).job;
     const pools = { 1: createNodePool(ens, { workers: 1 }), 2: createNodePool(ens, { workers: 2 }) };
-    for (const p of Object.values(pools)) await p.evaluate([start]);
+    for (const p of Object.values(pools)) for (let i = 0; i < 3; i++) await p.evaluate([start]); // warm every worker's JIT
+    const before = { completed: pools[2].completed, busy: pools[2].busySeconds };
     const e1 = await climb(pools[1], members, start, trials, seed);
     const e2 = await climb(pools[2], members, start, trials, seed);
+    const used = e2.run.history.reduce((a, h) => a + (h.steps > 0 ? (h.members ?? 1) : 0), 0) + members;
+    const completed = pools[2].completed - before.completed;
     for (const p of Object.values(pools)) await p.close();
-    const e0 = await climb(createInlineEvaluator(ens), members, start, Math.min(trials, 30), seed);
     const raced = e1.run.history.filter((h) => h.raced).length;
     out.push({
       seed, trials, members,
       stepsRatioEnsembleToSingle: +(e1.run.steps / single.run.steps).toFixed(2),
+      // The single objective also skips proposals that change nothing (their result is reused), so
+      // this is the ratio against one full trial for every candidate, as before that shortcut.
+      stepsRatioEnsembleToOneTrialPerCandidate: +(e1.run.steps / (trials * Math.round(4 / 1e-4))).toFixed(2),
       wallRatioEnsembleToSingle1Worker: +(e1.seconds / single.seconds).toFixed(2),
       singleSeconds1Worker: +single.seconds.toFixed(2), ensembleSeconds1Worker: +e1.seconds.toFixed(2), ensembleSeconds2Workers: +e2.seconds.toFixed(2),
       speedup1to2Workers: +(e1.seconds / e2.seconds).toFixed(2),
       bitIdentical1and2Workers: same(e1.run, e2.run),
-      bitIdenticalInThreadFirst30: e0.run.history.every((h, i) => h.score === e1.run.history[i].score),
+      // Machine-independent: how busy the two workers were (2 = always both), and how much of
+      // their work was speculation discarded after an acceptance.
+      twoWorkerUtilisation: +((pools[2].busySeconds - before.busy) / e2.seconds).toFixed(2),
+      discardedSpeculationFraction: +(1 - used / completed).toFixed(3),
       raced, accepted: e1.run.history.filter((h) => h.accepted).length,
       meanMembersPerCandidate: +(e1.run.history.reduce((a, h) => a + (h.members ?? 1), 0) / trials).toFixed(2),
       singleBest: +single.run.best.score.toFixed(4), ensembleBest: +e1.run.best.score.toFixed(4),
@@ -108,7 +116,7 @@ export async function ensembleCost(trials = 100, starts = 2, members = DEFAULT_E
 }
 
 /** Fig. 6 (3 lines × 6 runs × 500 trials) with the ensemble objective at dt = 1e-4 s: `runs` of the 6 runs, extrapolated ×6/runs. */
-export async function fig6Ensemble(runs = 2) {
+export async function fig6Ensemble(runs = 1) {
   const { creature, settings, job } = bounderJob(DEFAULT_ENSEMBLE.members);
   const spec = experimentSpec('fig6', false);
   spec.runs = runs;
@@ -116,6 +124,7 @@ export async function fig6Ensemble(runs = 2) {
   try {
     const r = await runExperiment(pool, creature, spec, settings);
     return { dt: 1e-4, members: DEFAULT_ENSEMBLE.members, runsMeasured: runs, trialsPerRun: spec.trials, seconds: +r.seconds.toFixed(1),
+      steps: r.steps, dtCheck: r.dtCheck,
       extrapolatedSecondsFor6Runs: +((r.seconds * 6) / runs).toFixed(1), label: `measured ${runs} of 6 runs per line, extrapolated ×${6 / runs}` };
   } finally {
     await pool.close();

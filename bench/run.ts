@@ -2,10 +2,19 @@
 import { simSpeed } from './sim-speed.ts';
 import { dtStudy } from './dt-study.ts';
 import { searchSpeed } from './search-speed.ts';
+import { ensembleCost, fig6Ensemble, gaitStandardErrors } from './ensemble.ts';
 
 const which = process.argv[2] ?? 'all';
 const out: Record<string, unknown> = { node: process.version, date: new Date().toISOString() };
 if (which === 'all' || which === 'speed') out.simSpeed = simSpeed();
 if (which === 'all' || which === 'dt') out.dtStudy = dtStudy();
 if (which === 'all' || which === 'search' || which === 'search-quick') out.searchSpeed = await searchSpeed(which !== 'search-quick');
+if (which === 'all' || which === 'ensemble' || which === 'ensemble-quick') {
+  const quick = which === 'ensemble-quick';
+  out.ensemble = {
+    standardErrorOfShippedGaits: gaitStandardErrors(),
+    modifyAndTest: await ensembleCost(quick ? 60 : 200, quick ? 1 : 2),
+    ...(quick ? {} : { fig6AtDt1e4: await fig6Ensemble(1) }),
+  };
+}
 console.log(JSON.stringify(out, null, 2));

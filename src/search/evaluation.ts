@@ -22,7 +22,7 @@ export interface RobustStarts {
  * knife-edge events decided by the O(dt) error are averaged too. Plain data (the app fills it in).
  */
 export interface EnsembleSettings {
-  members: number; // M, default 8 (CLI --ensemble M, at most 256)
+  members: number; // M, default 4 (CLI --ensemble M, at most 256)
   jointDeg: number; // each joint's initial angle moves by up to ± this, deg; default 0.5
   rootVelocity: number; // the initial forward velocity moves by up to ± this, m/s; default 0.01
   seed: number; // member k's perturbation draws from stream(seed, 'start', k)
@@ -30,7 +30,7 @@ export interface EnsembleSettings {
   race: boolean; // modify-and-test stops scoring a candidate once it cannot beat the incumbent; default true
 }
 
-export const DEFAULT_ENSEMBLE: Omit<EnsembleSettings, 'seed'> = { members: 8, jointDeg: 0.5, rootVelocity: 0.01, dtDivisor: 2.5, race: true };
+export const DEFAULT_ENSEMBLE: Omit<EnsembleSettings, 'seed'> = { members: 4, jointDeg: 0.5, rootVelocity: 0.01, dtDivisor: 2.5, race: true };
 export const MAX_MEMBERS = 256;
 
 export interface TrialSettings {

@@ -85,7 +85,8 @@ export async function runExperiment(ev: Evaluator, creature: CreatureFile, spec:
   const jobs = spec.lines.flatMap((line) => Array.from({ length: spec.runs }, (_, r) => ({ line, r })));
   const runs = await Promise.all(jobs.map(async ({ line, r }) => {
     const start = starts[r].modes[0];
-    const s: SynthSettings = { ...base, strategy: line.strategy, changes: line.changes, trials: spec.trials };
+    // Many runs at once keep every worker busy: no speculation (it would only be discarded work).
+    const s: SynthSettings = { ...base, strategy: line.strategy, changes: line.changes, trials: spec.trials, lookahead: 1 };
     const result = await runStrategy(ev, space, { x: start.x, score: start.score }, s, r, () => options.onProgress?.(++done, total), options.signal);
     return { line, run: r, result };
   }));

@@ -10,7 +10,7 @@
 //    dropped as soon as it cannot beat the incumbent.
 import { combineMembers, type EvalResult } from './evaluation.ts';
 import type { Evaluator } from './evaluator.ts';
-import { cannotBeat, raceRounds } from './race.ts';
+import { cannotBeat, RACE_BATCH, raceOrder } from './race.ts';
 import { stream } from './rng.ts';
 import type { Space } from './space.ts';
 import { log } from '../sim/fmath.ts';
@@ -27,6 +27,7 @@ export interface TrialRecord {
   accepted: boolean;
   failed: boolean;
   fell: boolean;
+  steps: number; // simulated for this trial (0: a proposal that changed nothing, its result reused)
   members?: number; // members scored (ensemble objective)
   raced?: boolean; // dropped early by racing
 }
@@ -49,7 +50,7 @@ export interface ModifySettings extends StepSettings {
   trials: number;
   anneal?: AnnealSchedule; // simulated annealing when given
   objective?: ObjectiveShape; // default the single trial
-  lookahead?: number; // trials scored at once (speculation); default workers + 1, 1 with one worker. Never changes a result.
+  lookahead?: number; // trials scored at once (speculation); default the evaluator's workers. Never changes a result.
   signal?: AbortSignal;
 }
 
@@ -59,7 +60,7 @@ export function record(run: SearchRun, x: Float64Array, r: EvalResult, accepted:
   if (r.fell) run.fellTrials++;
   run.steps += r.steps;
   if (!r.raced && r.score > run.best.score) run.best = { x: Float64Array.from(x), score: r.score };
-  const rec: TrialRecord = { score: r.score, best: run.best.score, accepted, failed: r.failed, fell: r.fell };
+  const rec: TrialRecord = { score: r.score, best: run.best.score, accepted, failed: r.failed, fell: r.fell, steps: r.steps };
   if (r.members !== undefined) rec.members = r.members;
   if (r.raced) rec.raced = true;
   run.history.push(rec);
@@ -92,7 +93,7 @@ export async function modifyAndTest(ev: Evaluator, space: Space, start: Scored, 
   onTrial?: (t: number, rec: TrialRecord) => void): Promise<SearchRun> {
   const shape = s.objective ?? { members: 1, race: false };
   const racing = shape.race && shape.members > 2;
-  const rounds = racing ? raceRounds(shape.members) : [];
+  const order = racing ? raceOrder(shape.members) : [];
   let current: Incumbent = { ...start, members: null, result: null };
   const out = emptyRun(start);
   if (racing) {
@@ -102,15 +103,22 @@ export async function modifyAndTest(ev: Evaluator, space: Space, start: Scored, 
     current = { x: Float64Array.from(start.x), score: r.score, members: r.memberScores ?? null, result: r };
     out.best = { x: Float64Array.from(start.x), score: r.score };
   }
-  const lookahead = Math.max(1, Math.floor(s.lookahead ?? (ev.workers > 1 ? ev.workers + 1 : 1)));
+  const lookahead = Math.max(1, Math.floor(s.lookahead ?? ev.workers));
 
   const score = async (x: Float64Array, inc: Incumbent, margin: number, signal: AbortSignal, priority: number): Promise<EvalResult> => {
     if (!racing || !inc.members) return (await ev.evaluate([x], { signal, priority }))[0];
     const seen: { member: number; r: EvalResult }[] = [];
-    for (let i = 0; i < rounds.length; i++) {
-      const rs = await ev.evaluate(rounds[i].map((member) => ({ x, member })), { signal, priority });
-      rounds[i].forEach((member, j) => seen.push({ member, r: rs[j] }));
-      if (i < rounds.length - 1 && cannotBeat(seen, inc.members, margin)) return combineMembers(seen.map((m) => m.r), shape.members);
+    for (let i = 0; i < order.length; i += RACE_BATCH) {
+      const batch = order.slice(i, i + RACE_BATCH);
+      const rs = await ev.evaluate(batch.map((member) => ({ x, member })), { signal, priority });
+      for (let j = 0; j < batch.length; j++) {
+        seen.push({ member: batch[j], r: rs[j] });
+        if (seen.length < order.length && cannotBeat(seen, inc.members, margin)) {
+          const partial = combineMembers(seen.map((m) => m.r), shape.members);
+          for (let l = j + 1; l < batch.length; l++) partial.steps += rs[l].steps; // run, not read
+          return partial;
+        }
+      }
     }
     seen.sort((a, b) => a.member - b.member); // the full mean, summed in member order like every backend
     return combineMembers(seen.map((m) => m.r), shape.members);

@@ -45,6 +45,17 @@ export class TaskPool<J, T, R> {
   deaths = 0;
   /** Tasks that workers finished, including any whose batch was cancelled (for reports of wasted speculation). */
   completed = 0;
+  /** Σ over time of the workers holding a task, in worker-seconds: with the wall time, how busy the pool was. */
+  busySeconds = 0;
+  private busy = 0;
+  private lastChange = 0;
+
+  private setBusy(delta: number): void {
+    const now = performance.now();
+    if (this.busy > 0) this.busySeconds += (this.busy * (now - this.lastChange)) / 1000;
+    this.lastChange = now;
+    this.busy += delta;
+  }
   private startFailures = 0;
   private broken: string | null = null;
 
@@ -66,7 +77,10 @@ export class TaskPool<J, T, R> {
     else {
       const task = slot.task;
       slot.task = null;
-      if (task) this.completed++;
+      if (task) {
+        this.completed++;
+        this.setBusy(-1);
+      }
       if (task && m.type === 'result' && m.id === task.id) task.done(m.result);
       else if (task && m.type === 'error') task.done(this.failed(`error in the worker: ${m.message}`, task.x));
     }
@@ -77,6 +91,7 @@ export class TaskPool<J, T, R> {
     const i = this.slots.indexOf(slot);
     if (i < 0) return;
     this.deaths++;
+    if (slot.task) this.setBusy(-1);
     // A worker that dies before it is ready will die again (a load error): after a few in a row,
     // give up rather than respawn for ever, and fail what is waiting.
     this.startFailures = slot.ready ? 0 : this.startFailures + 1;
@@ -104,6 +119,7 @@ export class TaskPool<J, T, R> {
       if (!slot.ready || slot.task || this.queue.length === 0) continue;
       const task = this.queue.shift()!;
       slot.task = task;
+      this.setBusy(1);
       // The caller keeps its array; a copy is transferred.
       if (task.x instanceof Float64Array) {
         const copy = Float64Array.from(task.x) as T & Float64Array;

@@ -1,52 +1,42 @@
 // Racing a candidate against the incumbent under the ensemble objective (modify-and-test only).
-// Members are scored in fixed rounds (their sizes depend only on M, never on the number of
-// workers, so a run is bit-identical however many workers it had). After each round but the last,
-// with n ≥ MIN_MEMBERS members seen, the paired differences d_k = c_k − i_k between the candidate's
-// and the incumbent's member scores give a one-sided upper confidence bound on the mean difference,
-//   UCB = mean(d) + t(0.95; n − 1) · sd(d) / √n,
+// Members are read in a fixed order and requested in fixed batches (both depend only on M, never
+// on the number of workers, so a run is bit-identical however many workers it had). After each
+// member from the second on, short of the last, the n ≥ 2 paired differences d_k = c_k − i_k between the candidate's and the incumbent's member
+// scores give a one-sided upper confidence bound on the mean difference,
+//   UCB = mean(d) + z · sd(d) / √n,   z = 1.645 (95 %, normal approximation),
 // and the candidate is dropped when UCB < margin (0, or T·ln u for annealing: the acceptance test
-// "c > i + T·ln u" rewritten). Pairing is what makes a few members enough: under common random
-// numbers the incumbent and a nearby candidate see the same perturbed starts and the same time
-// steps, so most of a member's luck cancels in d_k. The bound is statistical, not hard (a score
-// has no useful a-priori range): a candidate that the full ensemble would have accepted can be
-// dropped. tests/search/race.test.ts measures how often on a seeded set of cases; see
-// docs/synthesis.md for the figures. A dropped candidate is only ever a rejection; every accepted
-// candidate has been scored on all M members.
+// "c > i + T·ln u" rewritten). Pairing is what makes two members enough: under common random
+// numbers the incumbent and a nearby candidate see the same perturbed starts and time steps, so
+// most of a member's luck cancels in d_k. The bound is statistical, not hard (a score has no
+// useful a-priori range), and with n = 2 the normal quantile is optimistic (Student's t would be
+// 6.3, which drops almost nothing on the bounder): a candidate the full ensemble would accept can
+// be dropped. That costs a missed improvement, never a wrong acceptance — every accepted
+// candidate was scored on all M members. Measured on seeded climbs (docs/synthesis.md,
+// tests/search/race.test.ts): 0–2 % of the candidates the full ensemble accepts.
 import { memberValue, type EvalResult } from './evaluation.ts';
 
 export const MIN_MEMBERS = 2;
 
 /**
- * The members of each round, in scoring order: the first round is two members at the trial's dt
- * (the cheap ones; member k runs at dt for even k), the second the first two at the finer step,
- * then rounds that double, the last taking whatever is left.
+ * The order members are scored in: the trial's-dt members (even k, the cheap ones) first, then the
+ * finer-step ones. The bound is checked after every member from the second on, so whether a
+ * candidate is dropped, and after how many members, depends only on this order.
  */
-export function raceRounds(members: number): number[][] {
-  if (members <= 2) return [Array.from({ length: members }, (_, k) => k)];
-  const order = [0, 2, 1, 3];
-  for (let k = 4; k < members; k++) order.push(k);
-  const seq = order.filter((k) => k < members);
-  const rounds: number[][] = [];
-  let size = 2;
-  for (let i = 0; i < seq.length; ) {
-    const take = rounds.length < 2 ? 2 : size;
-    rounds.push(seq.slice(i, i + take));
-    i += take;
-    if (rounds.length >= 2) size *= 2;
-  }
-  return rounds;
+export function raceOrder(members: number): number[] {
+  const order: number[] = [];
+  for (let k = 0; k < members; k += 2) order.push(k);
+  for (let k = 1; k < members; k += 2) order.push(k);
+  return order;
 }
 
-// One-sided 95 % quantiles of Student's t for 1…30 degrees of freedom; beyond, the
-// Cornish-Fisher expansion z + (z³ + z)/(4ν), within 0.1 % of the table at ν = 30.
-const T95 = [6.314, 2.920, 2.353, 2.132, 2.015, 1.943, 1.895, 1.860, 1.833, 1.812, 1.796, 1.782, 1.771, 1.761, 1.753,
-  1.746, 1.740, 1.734, 1.729, 1.725, 1.721, 1.717, 1.714, 1.711, 1.708, 1.706, 1.703, 1.701, 1.699, 1.697];
+/**
+ * Members are requested in fixed batches of this many (both workers of a 2-core machine on one
+ * candidate); a batch may run past the member where the bound stops the race, which costs those
+ * steps but changes no result: the decision reads the members in order, one at a time.
+ */
+export const RACE_BATCH = 2;
 
-export function t95(dof: number): number {
-  if (dof <= 30) return T95[Math.max(1, dof) - 1];
-  const z = 1.6449;
-  return z + (z * z * z + z) / (4 * dof);
-}
+export const Z95 = 1.6449;
 
 /** The upper confidence bound on the mean paired difference, from the members seen so far. */
 export function upperBound(members: readonly number[], values: readonly number[], incumbent: readonly number[]): number {
@@ -59,7 +49,7 @@ export function upperBound(members: readonly number[], values: readonly number[]
     const e = values[j] - incumbent[members[j]] - mean;
     ss += e * e;
   }
-  return mean + t95(n - 1) * Math.sqrt(ss / (n - 1) / n);
+  return mean + Z95 * Math.sqrt(ss / (n - 1) / n);
 }
 
 /** True when a candidate with these members seen cannot beat the incumbent (by the bound above). */
@@ -68,15 +58,14 @@ export function cannotBeat(seen: readonly { member: number; r: EvalResult }[], i
 }
 
 /**
- * The members racing would score before stopping, for a candidate whose every member value is
- * known (tests and benchmarks compare it with the full evaluation): M when it runs to the end.
+ * The members racing reads before stopping, for a candidate whose every member value is known
+ * (tests and benchmarks compare it with the full evaluation): M when it runs to the end.
  */
 export function racedMembers(candidate: readonly number[], incumbent: readonly number[], margin = 0): number {
-  const rounds = raceRounds(candidate.length);
-  const seen: number[] = [];
-  for (let i = 0; i < rounds.length; i++) {
-    seen.push(...rounds[i]);
-    if (i < rounds.length - 1 && seen.length >= MIN_MEMBERS && upperBound(seen, seen.map((k) => candidate[k]), incumbent) < margin) return seen.length;
+  const order = raceOrder(candidate.length);
+  for (let n = MIN_MEMBERS; n < order.length; n++) {
+    const seen = order.slice(0, n);
+    if (upperBound(seen, seen.map((k) => candidate[k]), incumbent) < margin) return n;
   }
   return candidate.length;
 }

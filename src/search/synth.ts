@@ -29,9 +29,9 @@ export interface SynthSettings {
   sigma: number; // CMA-ES initial step, fraction of range, default 0.2
   lambda: number; // (1+λ) batch size, default 4 (a setting, not the worker count, so results never depend on it)
   restarts: number; // independent phase-2 runs from the best `restarts` modes, default 1
-  lookahead?: number; // modify-and-test trials scored at once (speculation), default workers + 1; never changes a result
+  lookahead?: number; // modify-and-test trials scored at once (speculation), default the evaluator's workers; never changes a result
   space: SpaceSpec;
-  trial: TrialSettings; // the objective: trial.ensemble (default 8 members, racing on) or, without it, the single trial
+  trial: TrialSettings; // the objective: trial.ensemble (default 4 members, racing on) or, without it, the single trial
 }
 
 export function defaultSettings(creature: CreatureFile, over: Partial<SynthSettings> = {}): SynthSettings {
