@@ -86,10 +86,11 @@ export async function ensembleCost(trials = 100, starts = 2, members = DEFAULT_E
     const ens = bounderJob(members).job;
     const pools = { 1: createNodePool(ens, { workers: 1 }), 2: createNodePool(ens, { workers: 2 }) };
     for (const p of Object.values(pools)) for (let i = 0; i < 3; i++) await p.evaluate([start]); // warm every worker's JIT
-    const before = { completed: pools[2].completed, busy: pools[2].busySeconds };
+    const before = { one: pools[1].completed, completed: pools[2].completed, busy: pools[2].busySeconds };
     const e1 = await climb(pools[1], members, start, trials, seed);
     const e2 = await climb(pools[2], members, start, trials, seed);
-    const used = e2.run.history.reduce((a, h) => a + (h.steps > 0 ? (h.members ?? 1) : 0), 0) + members;
+    // Tasks run with one worker (no speculation) against two: the difference is discarded speculation.
+    const used = pools[1].completed - before.one;
     const completed = pools[2].completed - before.completed;
     for (const p of Object.values(pools)) await p.close();
     const raced = e1.run.history.filter((h) => h.raced).length;
@@ -107,6 +108,7 @@ export async function ensembleCost(trials = 100, starts = 2, members = DEFAULT_E
       // their work was speculation discarded after an acceptance.
       twoWorkerUtilisation: +((pools[2].busySeconds - before.busy) / e2.seconds).toFixed(2),
       discardedSpeculationFraction: +(1 - used / completed).toFixed(3),
+      speedupOnTwoFreeCoresEstimate: +(((pools[2].busySeconds - before.busy) / e2.seconds) * (used / completed)).toFixed(2),
       raced, accepted: e1.run.history.filter((h) => h.accepted).length,
       meanMembersPerCandidate: +(e1.run.history.reduce((a, h) => a + (h.members ?? 1), 0) / trials).toFixed(2),
       singleBest: +single.run.best.score.toFixed(4), ensembleBest: +e1.run.best.score.toFixed(4),
@@ -122,10 +124,16 @@ export async function fig6Ensemble(runs = 1) {
   spec.runs = runs;
   const pool = createNodePool(job, { workers: 2 });
   try {
+    const cpu0 = process.cpuUsage(); // this process and its worker threads
     const r = await runExperiment(pool, creature, spec, settings);
+    const cpu = process.cpuUsage(cpu0);
+    const cpuSeconds = (cpu.user + cpu.system) / 1e6;
     return { dt: 1e-4, members: DEFAULT_ENSEMBLE.members, runsMeasured: runs, trialsPerRun: spec.trials, seconds: +r.seconds.toFixed(1),
       steps: r.steps, dtCheck: r.dtCheck,
-      extrapolatedSecondsFor6Runs: +((r.seconds * 6) / runs).toFixed(1), label: `measured ${runs} of 6 runs per line, extrapolated ×${6 / runs}` };
+      extrapolatedSecondsFor6Runs: +((r.seconds * 6) / runs).toFixed(1), cpuSeconds: +cpuSeconds.toFixed(1),
+      // On a shared machine the wall time says how busy the others were; CPU time / 2 says what two free cores would take.
+      extrapolatedSecondsFor6RunsOnTwoFreeCores: +((cpuSeconds / 2) * (6 / runs)).toFixed(1),
+      label: `measured ${runs} of 6 runs per line (3 lines × ${runs} × 500 trials), extrapolated ×${6 / runs}` };
   } finally {
     await pool.close();
   }
