@@ -22,7 +22,12 @@ export function recordingEvaluator(ev: Evaluator, seen: Seen[]): Evaluator {
     get workers() { return ev.workers; },
     async evaluate(xs, options) {
       const rs = await ev.evaluate(xs, options);
-      rs.forEach((r, i) => { if (Number.isFinite(r.score)) seen.push({ x: Float64Array.from(xs[i]), score: r.score }); });
+      // Only whole points: a (point, member) task's score is one member's, not the point's objective
+      // (raced candidates are scored member by member; the runs' bests are finalists anyway).
+      rs.forEach((r, i) => {
+        const t = xs[i];
+        if (t instanceof Float64Array && Number.isFinite(r.score)) seen.push({ x: Float64Array.from(t), score: r.score });
+      });
       return rs;
     },
     close: () => ev.close(),

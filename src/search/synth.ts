@@ -5,7 +5,7 @@
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
 import { APP_VERSION } from '../version.ts';
 import { cmaesSearch } from './cmaes-search.ts';
-import type { EvalJob, Metric, TrialSettings } from './evaluation.ts';
+import { DEFAULT_ENSEMBLE, memberCount, type EvalJob, type Metric, type TrialSettings } from './evaluation.ts';
 import type { Evaluator } from './evaluator.ts';
 import { generateAndTest } from './generate-and-test.ts';
 import { modifyAndTest, type SearchRun, type TrialRecord } from './modify-and-test.ts';
@@ -31,8 +31,9 @@ export interface SynthSettings {
   sigma: number; // CMA-ES initial step, fraction of range, default 0.2
   lambda: number; // (1+λ) batch size, default 4 (a setting, not the worker count, so results never depend on it)
   restarts: number; // independent phase-2 runs from the best `restarts` modes, default 1
+  lookahead?: number; // modify-and-test trials scored at once (speculation), default the evaluator's workers; never changes a result
   space: SpaceSpec;
-  trial: TrialSettings;
+  trial: TrialSettings; // the objective: trial.ensemble (default 4 members, racing on) or, without it, the single trial
 }
 
 export function defaultSettings(creature: CreatureFile, over: Partial<SynthSettings> = {}): SynthSettings {
@@ -41,7 +42,7 @@ export function defaultSettings(creature: CreatureFile, over: Partial<SynthSetti
     seed: 1, random: 100, keep: 5, trials: 500, strategy: 'random-delta', changes: 1, deltaStart: 0.5,
     anneal: { t0: 0.05, schedule: 'linear', tEnd: 0.0005 }, sigma: 0.2, lambda: 4, restarts: 1,
     space: { nState, interpolation: 'hold', duration: creature.name === 'Luxo' ? 0.12 : 0.08, timing: 'fixed' },
-    trial: { duration: 4, metric: 'distance' as Metric, fallGuard: false },
+    trial: { duration: 4, metric: 'distance' as Metric, fallGuard: false, ensemble: { ...DEFAULT_ENSEMBLE, seed: over.seed ?? 1 } },
     ...over,
   };
 }
@@ -49,7 +50,9 @@ export function defaultSettings(creature: CreatureFile, over: Partial<SynthSetti
 export interface SynthResult {
   gait: GaitFile;
   score: number; // the nominal score from the nominal start: what `windup simulate` reproduces
-  objective: number; // what the search maximised: the score, or with robust starts their mean
+  objective: number; // what the search maximised: the score, or the ensemble mean (or with legacy robust starts their mean)
+  objectiveStandardError: number; // of the ensemble mean (0 for the single trial)
+  members: number; // in the objective (1: the single trial)
   randomBestScore: number;
   modes: { score: number; gait: GaitFile }[];
   runs: SearchRun[];
@@ -111,15 +114,19 @@ export async function synthesise(ev: Evaluator, creature: CreatureFile, s: Synth
     { assess: options.assess, onProgress: (done, total) => onProgress?.({ phase: 'trust', done, total }) });
   if (options.requireRobust && !check.robustFound) throw new NoRobustGaitError({ objective: finals[0].score, trust: check.report }, check.assessed);
   const chosen = finals[check.chosen];
+  const members = memberCount(s.trial);
+  // The chosen gait scored once more, in full: the same mean (every evaluation is deterministic) and its standard error.
+  const final = members > 1 ? (await ev.evaluate([chosen.x], { signal }))[0] : null;
+  const objectiveStandardError = final?.standardError ?? 0;
   const score = check.report.steps[0].single.score ?? -Infinity; // the nominal score, what `windup simulate` reproduces
   const provenance = {
     metric: s.trial.metric, score, seed: s.seed, appVersion: APP_VERSION, createdBy: 'windup synth',
-    objective: chosen.score, randomBestScore, settings: settingsRecord(s), trust: trustSummary(check.report),
+    objective: chosen.score, objectiveStandardError, randomBestScore, settings: settingsRecord(s), trust: trustSummary(check.report),
     ...(options.requireRobust ? { requireRobust: true, finalists: check.assessed } : {}),
   };
   const gait = toGaitFile(space, creature.name, chosen.x, { provenance });
   return {
-    gait, score, objective: chosen.score, randomBestScore,
+    gait, score, objective: chosen.score, objectiveStandardError, members, randomBestScore,
     modes: phase1.modes.map((m) => ({ score: m.score, gait: toGaitFile(space, creature.name, m.x) })),
     runs: phase2, trials: s.random + total,
     failedTrials: phase1.failedTrials + phase2.reduce((a, r) => a + r.failedTrials, 0),
@@ -131,15 +138,17 @@ export async function synthesise(ev: Evaluator, creature: CreatureFile, s: Synth
 export function runStrategy(ev: Evaluator, space: ReturnType<typeof makeSpace>, start: { x: Float64Array; score: number }, s: SynthSettings,
   run: number, onTrial?: (t: number, rec: TrialRecord) => void, signal?: AbortSignal): Promise<SearchRun> {
   const step = { changes: s.changes, deltaStart: s.deltaStart };
+  const objective = { members: memberCount(s.trial), race: s.trial.ensemble?.race ?? false };
+  const modify = { ...step, trials: s.trials, objective, lookahead: s.lookahead, signal };
   switch (s.strategy) {
     case 'cmaes':
       return cmaesSearch(ev, space, start, { trials: s.trials, sigma: s.sigma, signal }, s.seed, run, onTrial);
     case 'one-plus-lambda':
       return onePlusLambda(ev, space, start, { ...step, rule: 'random-delta', trials: s.trials, lambda: Math.max(1, s.lambda), signal }, s.seed, run, onTrial);
     case 'anneal':
-      return modifyAndTest(ev, space, start, { ...step, rule: 'random-delta', trials: s.trials, anneal: s.anneal, signal }, s.seed, run, onTrial);
+      return modifyAndTest(ev, space, start, { ...modify, rule: 'random-delta', anneal: s.anneal }, s.seed, run, onTrial);
     default:
-      return modifyAndTest(ev, space, start, { ...step, rule: s.strategy, trials: s.trials, signal }, s.seed, run, onTrial);
+      return modifyAndTest(ev, space, start, { ...modify, rule: s.strategy }, s.seed, run, onTrial);
   }
 }
 

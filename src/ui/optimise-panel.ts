@@ -164,7 +164,10 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
           if (o.signal?.aborted) throw abortError();
           const part = xs.slice(i, i + chunk);
           const rs = await pool.evaluate(part, { signal: o.signal, onProgress: o.onProgress && ((d) => o.onProgress!(i + d, xs.length)) });
-          rs.forEach((r, k) => { if (r.score > (res.top?.score ?? -Infinity)) res.top = { x: Float64Array.from(part[k]), score: r.score }; });
+          rs.forEach((r, k) => {
+            const t = part[k]; // a whole point (a member task's score is one member's, not the point's)
+            if (t instanceof Float64Array && r.score > (res.top?.score ?? -Infinity)) res.top = { x: Float64Array.from(t), score: r.score };
+          });
           out.push(...rs);
         }
         return out;
