@@ -11,9 +11,13 @@ import { PoseEditor } from './pose-editor.ts';
 import { entryLabel, loadEntry, loadManifest, loadShippedGait, type Entry } from './shipped.ts';
 import { Store, type Doc } from './store.ts';
 import { bindTabs } from './tabs.ts';
+import { makeEditorVerdict } from './editor-verdict.ts';
 import { makeScorer } from './trial-score.ts';
 import { applyUi } from './ui-state.ts';
 import { initPanels, startupDoc } from './panels.ts';
+import { Verdicts } from './verdicts.ts';
+import type { TrustOptions, TrustReport } from '../analysis/trust.ts';
+import type { CreatureFile, GaitFile } from '../formats/types.ts';
 
 const errors = new ErrorBox(byId('errors'));
 const playButton = byId<HTMLButtonElement>('play');
@@ -24,6 +28,13 @@ const redoButton = byId<HTMLButtonElement>('redo');
 const scoreOut = byId<HTMLOutputElement>('score');
 const distanceOut = byId<HTMLOutputElement>('distance');
 const timeOut = byId<HTMLOutputElement>('time');
+const verdicts = new Verdicts();
+// The verdict sits beside the score: "score 0.291 m · robust".
+const verdictSlot = document.createElement('span');
+verdictSlot.className = 'verdict-slot';
+verdictSlot.dataset.testid = 'score-verdict';
+scoreOut.parentElement!.append(' · ', verdictSlot);
+const editorVerdict = makeEditorVerdict(verdictSlot, verdicts);
 
 const live = new LiveView(byId<HTMLCanvasElement>('view'), (info) => {
   distanceOut.value = info.distance.toFixed(3);
@@ -120,6 +131,7 @@ async function main(): Promise<void> {
     errors.clear('live view');
     live.setDoc(doc.creature, doc.gait, !refit);
     scorer(doc.creature, doc.gait);
+    editorVerdict(doc.creature, doc.gait);
     undoButton.disabled = !store.canUndo;
     redoButton.disabled = !store.canRedo;
   };
@@ -147,7 +159,7 @@ async function main(): Promise<void> {
   bindPlayback(store);
   const showTab = bindTabs(document.querySelector('.tabs')!);
   if (first.ui) applyUi(first.ui, showTab);
-  initPanels({ store, live, errors, entries, editor }, first.settings);
+  initPanels({ store, live, errors, entries, editor, verdicts }, first.settings);
   show(store.doc, true);
   window.windupApp = { doc: () => store.doc, store, live };
 }
@@ -158,11 +170,15 @@ main().catch((e) => errors.show('start-up', e instanceof Error ? e.message : Str
 // the optimiser does (compared bit for bit with Node's worker_threads and in-thread results).
 declare global {
   interface Window {
-    windupTest?: { evaluateInWorkers(job: EvalJob, points: number[][], workers?: number): Promise<EvalResult[]> };
+    windupTest?: {
+      evaluateInWorkers(job: EvalJob, points: number[][], workers?: number): Promise<EvalResult[]>;
+      assessTrust(creature: CreatureFile, gait: GaitFile, options: TrustOptions): Promise<TrustReport>; // in the app's analysis workers
+    };
     windupApp?: { doc(): Doc; store: Store; live: LiveView };
   }
 }
 window.windupTest = {
+  assessTrust: (creature, gait, options) => verdicts.check(creature, gait, options),
   async evaluateInWorkers(job, points, workers = 2) {
     const pool = createWebPool(job, workers);
     try {

@@ -1,9 +1,10 @@
 // The optimiser's settings form: every field the app offers, and how the fields become the
-// SynthSettings of src/search/synth.ts. A new setting (the ensemble size, the objective, "require
-// robust" when the search gains them) is one line in FIELDS (its input) plus one line in
-// `synthSettings` (where it goes); the form, share links and autosave pick it up from FIELDS.
+// SynthSettings of src/search/synth.ts, as the CLI's options: the objective (ensemble of M, racing,
+// or the paper's single trial), require robust, the guards. A new setting is one line in the
+// fields (its input) plus one line in `synthSettings` (where it goes); the form, share links and
+// autosave pick it up from the fields, and `setFields` checks values coming back against limits.
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
-import type { Metric, TrialSettings } from '../search/evaluation.ts';
+import { DEFAULT_ENSEMBLE, MAX_MEMBERS, type Metric, type TrialSettings } from '../search/evaluation.ts';
 import type { Timing } from '../search/space.ts';
 import { defaultSettings, STRATEGIES, type Strategy, type SynthSettings } from '../search/synth.ts';
 import { h } from './dom.ts';
@@ -48,7 +49,13 @@ export function makeFields(cores: number) {
     trialS: num('Trial length (s)', 'opt-trial-s', TRIAL_SECONDS, 0.1, 60, 0.5),
     fall: choice('Fall guard', 'opt-fall', [['off', 'off'], ['on', 'fail on a fall']], 'off', 'A trial fails when a fragile link touches the ground (CLI --fall-guard)'),
     maxTurn: num('Max turn (deg)', 'opt-max-turn', 0, 0, 3600, 5, 'A trial fails when the body turns further than this; 0 = no limit (CLI --max-turn)'),
-    robust: num('Robust starts', 'opt-robust', 1, 1, 64, 1, 'Score each gait by its mean over this many slightly perturbed starts (±0.5° per joint, ±0.01 m/s); 1 = the nominal start only (CLI --robust)'),
+    objective: choice('Objective', 'opt-objective', [['ensemble', 'ensemble mean'], ['single', 'single trial (paper)']], 'ensemble',
+      'Ensemble: each gait scores the mean over M perturbed starts, odd members at dt/2.5 (CLI default); single: one nominal trial (CLI --single)'),
+    members: num('Ensemble M', 'opt-members', DEFAULT_ENSEMBLE.members, 1, MAX_MEMBERS, 1, 'Perturbed starts in the ensemble mean, ±0.5° per joint, ±0.01 m/s (CLI --ensemble M)'),
+    race: choice('Racing', 'opt-race', [['on', 'on'], ['off', 'off']], DEFAULT_ENSEMBLE.race ? 'on' : 'off',
+      'Stop scoring a candidate once it cannot beat the incumbent; never changes which gaits are accepted by much, saves trials (CLI --no-race)'),
+    require: choice('Require robust', 'opt-require', [['off', 'off'], ['on', 'best robust finalist']], 'off',
+      'After the search, check the best distinct finalists in order and return the first robust one, or say none was (CLI --require robust)'),
     workers: num('Workers', 'opt-workers', Math.max(1, cores - 1), 1, 32, 1, 'Web Workers for the search; the default leaves one core for the page'),
     delta: num('Delta at start', 'opt-delta', 0.5, 0.01, 1, 0.05, 'Step of the delta rules at trial 0, as a fraction of each range'),
     t0: num('Anneal T₀', 'opt-t0', 0.05, 0, 10, 0.01, 'Initial temperature, in score units'),
@@ -71,11 +78,11 @@ function read(f: Field): number {
 
 /** The trial every candidate runs: the metric and the CLI's trial options. */
 function trialSettings(f: Fields, seed: number): TrialSettings {
-  const maxTurn = read(f.maxTurn), robust = Math.round(read(f.robust));
+  const maxTurn = read(f.maxTurn), members = Math.round(read(f.members));
   return {
     duration: read(f.trialS), metric: f.metric.input.value as Metric, fallGuard: f.fall.input.value === 'on',
     ...(maxTurn > 0 ? { maxRootTurnDeg: maxTurn } : {}),
-    ...(robust > 1 ? { robust: { starts: robust, jointDeg: 0.5, rootVelocity: 0.01, seed } } : {}),
+    ...(f.objective.input.value === 'ensemble' ? { ensemble: { ...DEFAULT_ENSEMBLE, members, race: f.race.input.value === 'on', seed } } : {}),
   };
 }
 
@@ -97,6 +104,38 @@ export function synthSettings(f: Fields, creature: CreatureFile, g: GaitFile): S
     anneal: { t0: read(f.t0), schedule: f.schedule.input.value as 'linear' | 'geometric', tEnd: read(f.t0) / 100 },
     trial: trialSettings(f, seed),
   });
+}
+
+/** Whether the search must return a robust gait (the finalists' re-check, CLI --require robust). */
+export const requireRobust = (f: Fields) => f.require.input.value === 'on';
+
+/**
+ * Sets the fields from a share link or the autosave, each checked against its limits (a number in
+ * its range, a select's own options); returns one message per value refused (the field keeps its
+ * value). An old link's "robust: N" (the legacy perturbed starts) becomes the ensemble of N.
+ */
+export function setFields(f: Fields, values: Record<string, unknown>): string[] {
+  const v = { ...values };
+  if (v.robust !== undefined && v.members === undefined && v.objective === undefined) {
+    const n = Number(v.robust);
+    if (Number.isFinite(n) && n > 1) { v.members = n; v.objective = 'ensemble'; }
+  }
+  const bad: string[] = [];
+  for (const field of Object.values(f) as Field[]) {
+    const x = v[field.input.id.replace(/^opt-/, '')];
+    if (typeof x !== 'string' && typeof x !== 'number') continue;
+    const text = String(x);
+    if (field.input instanceof HTMLSelectElement) {
+      if ([...field.input.options].some((o) => o.value === text)) field.input.value = text;
+      else bad.push(`${field.label}: no option "${text.slice(0, 40)}"`);
+      continue;
+    }
+    const n = Number(text), { min, max } = field.input;
+    if (text.trim() === '' || !Number.isFinite(n)) bad.push(`${field.label}: must be a number (got "${text.slice(0, 40)}")`);
+    else if ((min !== '' && n < Number(min)) || (max !== '' && n > Number(max))) bad.push(`${field.label}: must be in ${min}–${max} (got ${n})`);
+    else field.input.value = text;
+  }
+  return bad;
 }
 
 /** Workers for the pool (read separately: not a search setting, results never depend on it). */

@@ -5,9 +5,11 @@
 // when the editor's creature changes the search stops, and its results (best, gallery) can be
 // applied only while the editor holds that creature again. Stop keeps the best point found so far.
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
-import type { EvalJob, EvalResult } from '../search/evaluation.ts';
+import { trustSummary, type TrustReport } from '../analysis/trust.ts';
+import { combineMembers, memberCount, type EvalJob, type EvalResult } from '../search/evaluation.ts';
 import { abortError, type Evaluator } from '../search/evaluator.ts';
 import { generateAndTest } from '../search/generate-and-test.ts';
+import { DEFAULT_FINALISTS, finalists, recheckFinalists, trustOptionsFor, type Seen } from '../search/robustness.ts';
 import { fromGaitFile, makeSpace, toGaitFile, type Space } from '../search/space.ts';
 import { defaultSettings, runStrategy, type SynthSettings } from '../search/synth.ts';
 import { createWebPool } from '../search/web-pool.ts';
@@ -15,10 +17,11 @@ import { compile } from '../sim/index.ts';
 import { APP_VERSION } from '../version.ts';
 import { download, h } from './dom.ts';
 import { Gallery } from './gallery.ts';
-import { makeFields, STRATEGY_LABELS, synthSettings, workerCount } from './optimise-form.ts';
+import { makeFields, requireRobust, setFields, STRATEGY_LABELS, synthSettings, workerCount } from './optimise-form.ts';
 import type { AppContext } from './panels.ts';
 import { scoreBadge, type ScoreVerdict } from './score-badge.ts';
 import { ScoreChart } from './score-chart.ts';
+import { CARD_TRUST, CHECKING, unchecked, verdictBadge } from './verdicts.ts';
 
 /** The panel's settings as plain values (for share links), and a way to set them back. */
 export interface OptimiseSettings {
@@ -35,12 +38,14 @@ interface Scored { x: Float64Array; score: number }
 interface Results {
   key: string;
   name: string;
+  creature: CreatureFile;
   space: Space;
   settings: SynthSettings;
   top: Scored | null; // the best point evaluated so far, any phase, any run
   final: GaitFile | null; // the finished search's best, as synthesise() would pick it
   trials: number;
   verdict: ScoreVerdict | null; // filled in when results are checked (the trust verdict)
+  trust: TrustReport | null; // the best's verdict, recorded in its provenance
 }
 
 export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseSettings {
@@ -51,7 +56,7 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
   const apply = h('button', { type: 'button', 'data-testid': 'optimise-apply', text: 'Apply best to editor', disabled: true });
   const bar = h('progress', { max: 1, value: 0, 'aria-label': 'Optimisation progress' });
   const status = h('output', { class: 'status', 'data-testid': 'optimise-status', text: 'Idle.' });
-  const badge = h('span', { class: 'badge-slot' });
+  const badge = h('span', { class: 'badge-slot', 'data-testid': 'best-verdict' });
   const caption = h('p', { class: 'gallery-caption', 'data-testid': 'gallery-caption' });
   const galleryEl = h('div', { class: 'gallery', role: 'list', 'aria-label': 'Best random gaits' });
   const chartBox = h('div', { class: 'chart-box' });
@@ -146,15 +151,31 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
     const signal = abort.signal;
     const me = { key, name: creature.name, abort, why: null as string | null };
     search = me;
-    const res: Results = { key, name: creature.name, space: sp, settings: s, top: null, final: null, trials: 0, verdict: null };
+    const res: Results = { key, name: creature.name, creature, space: sp, settings: s, top: null, final: null, trials: 0, verdict: null, trust: null };
     results = res;
     badge.replaceChildren(scoreBadge(null));
+    chart.setFinal(null);
+    verdictAbort?.abort(); // the previous run's verdicts are stale now
+    const checks = new AbortController();
+    verdictAbort = checks;
+    const robustOnly = requireRobust(f);
+    const trustOptions = trustOptionsFor(s.trial);
     const pool = createWebPool(job, workers);
     // Every point scored passes here: the best one is kept whichever phase, run or strategy found
     // it, so that Stop can offer it (the strategies report only scores while they run). A large
     // batch (phase 1) goes in chunks, so that Pause holds it too; points are independent, so the
     // results are the same.
+    // Under the ensemble objective raced candidates are scored as (point, member) tasks: a member's
+    // score is not the point's objective, so members are gathered per point and a point counts
+    // once all of them are in (combined in member order, as every evaluator does: the same number).
     const chunk = Math.max(1, pool.workers * 4);
+    const members = memberCount(s.trial);
+    const partial = new Map<string, EvalResult[]>();
+    const seen: Seen[] = []; // every point scored in full, for the finalists of "require robust"
+    const scored = (x: Float64Array, r: EvalResult) => {
+      if (robustOnly && Number.isFinite(r.score)) seen.push({ x: Float64Array.from(x), score: r.score });
+      if (r.score > (res.top?.score ?? -Infinity)) res.top = { x: Float64Array.from(x), score: r.score };
+    };
     const ev: Evaluator = {
       workers: pool.workers,
       async evaluate(xs, o = {}) {
@@ -163,10 +184,18 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
           while (paused) await paused.promise;
           if (o.signal?.aborted) throw abortError();
           const part = xs.slice(i, i + chunk);
-          const rs = await pool.evaluate(part, { signal: o.signal, onProgress: o.onProgress && ((d) => o.onProgress!(i + d, xs.length)) });
+          const rs = await pool.evaluate(part, { ...o, onProgress: o.onProgress && ((d) => o.onProgress!(i + d, xs.length)) });
           rs.forEach((r, k) => {
-            const t = part[k]; // a whole point (a member task's score is one member's, not the point's)
-            if (t instanceof Float64Array && r.score > (res.top?.score ?? -Infinity)) res.top = { x: Float64Array.from(t), score: r.score };
+            const t = part[k];
+            if (t instanceof Float64Array) { scored(t, r); return; }
+            const id = t.x.join(',');
+            let got = partial.get(id);
+            if (!got) {
+              partial.set(id, (got = []));
+              if (partial.size > 4096) partial.delete(partial.keys().next().value!); // raced-out points never complete
+            }
+            got[t.member] = r;
+            if (got.filter((m) => m !== undefined).length === members) { partial.delete(id); scored(t.x, combineMembers(got, members)); }
           });
           out.push(...rs);
         }
@@ -181,7 +210,8 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
     let pausedMs = 0; // time spent paused: not part of the rate or the ETA
     const activeSecs = () => (performance.now() - t0 - pausedMs - (paused ? performance.now() - paused.since : 0)) / 1000;
     const failures = () => (failed ? ` · ${failed} of ${charted} trials failed (× on the chart)` : '');
-    const best = () => (res.top ? ` · best ${res.top.score.toFixed(3)}${unit}` : '');
+    const objective = members > 1 ? ` (mean of ${members})` : '';
+    const best = () => (res.top ? ` · best ${res.top.score.toFixed(3)}${unit}${objective}` : '');
     const progress = (phase: string) => {
       bar.value = total ? done / total : 1;
       const secs = activeSecs();
@@ -212,7 +242,9 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
           { signal, onProgress: (d) => { done = d; progress(phase); } });
         if (signal.aborted) throw abortError();
         if (p1.modes.length === 0) throw new Error(`all ${s.random} random gaits failed (${p1.fellTrials} fell); nothing to improve — try more random gaits or the fall guard off`);
-        gallery.show(creature, p1.modes.slice(0, s.keep).map((m) => ({ gait: toGaitFile(sp, creature.name, m.x), score: m.score })), unit);
+        const cards = p1.modes.slice(0, s.keep).map((m) => ({ gait: toGaitFile(sp, creature.name, m.x), score: m.score, verdict: CHECKING }));
+        gallery.show(creature, cards, unit);
+        checkCards(creature, cards.map((c) => c.gait), { ...trustOptions, ...CARD_TRUST }, checks.signal);
         starts = p1.modes;
       }
       phase = 'modify-and-test';
@@ -236,13 +268,31 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
       res.top = { x: top.best.x, score: top.best.score };
       res.final = toGaitFile(sp, creature.name, top.best.x, { provenance: provenance(s, top.best.score) });
       chart.flush();
-      status.value = `done: ${done} / ${total} trials in ${activeSecs().toFixed(1)} s` + best() + failures();
+      const doneText = `done: ${done} / ${total} trials in ${activeSecs().toFixed(1)} s`;
+      status.value = doneText + best() + failures();
+      if (robustOnly) {
+        // The CLI's --require robust: the best distinct finalists, checked in order until one is robust.
+        const finals = finalists(sp, runs.map((r) => r.best), seen, DEFAULT_FINALISTS);
+        status.value = `${doneText} · checking up to ${finals.length} finalists for a robust one…`;
+        badge.replaceChildren(scoreBadge(CHECKING));
+        const check = await recheckFinalists(creature, finals.map((p) => toGaitFile(sp, creature.name, p.x)), finals.map((p) => p.score), trustOptions, true,
+          { assess: (c, g, o) => ctx.verdicts.check(c, g, o, checks.signal), onProgress: (d, n) => { status.value = `${doneText} · checked ${d} of ${n} finalists…`; } });
+        const chosen = finals[check.chosen];
+        res.top = { x: chosen.x, score: chosen.score };
+        res.trust = check.report;
+        res.final = toGaitFile(sp, creature.name, chosen.x, { provenance: provenance(s, chosen.score, { requireRobust: true, finalists: check.assessed, trust: trustSummary(check.report) }) });
+        status.value = doneText + best() + failures() + (check.robustFound
+          ? ` · robust finalist ${check.chosen + 1} of ${check.assessed.length}`
+          : ` · no robust gait among the ${check.assessed.length} finalists; the best is ${check.report.verdict}`);
+      }
+      showVerdict(res, checks.signal, res.trust);
     } catch (e) {
       chart.flush();
       if ((e as Error).name === 'AbortError') {
         status.value = me.why
           ? `Stopped after ${done} trials: ${me.why}. Its results are for the ${me.name} it started on and are not applied to another creature.`
-          : `Stopped after ${done} trials` + (res.top ? `; best so far ${res.top.score.toFixed(3)}${unit} — “Apply best” gives it.` : '.');
+          : `Stopped after ${done} trials` + (res.top ? `; best so far ${res.top.score.toFixed(3)}${unit}${objective} — “Apply best” gives it.` : '.');
+        if (!me.why && res.top) showVerdict(res, checks.signal, null);
       } else { status.value = 'Failed.'; ctx.errors.show('optimise', (e as Error).message); }
     } finally {
       if (search === me) search = null;
@@ -257,9 +307,44 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
 
   const provenance = (s: SynthSettings, score: number, extra: Record<string, unknown> = {}) => ({
     metric: s.trial.metric, score, seed: s.seed, appVersion: APP_VERSION, createdBy: 'windup app',
+    ...(memberCount(s.trial) > 1 ? { objective: score, members: memberCount(s.trial) } : {}),
     settings: JSON.parse(JSON.stringify({ ...s, seed: undefined })), ...extra,
   });
   let onPause: (on: boolean) => void = () => {};
+  let verdictAbort: AbortController | null = null;
+
+  /** The best's verdict beside the status and on the chart's final point (a known report is shown at once). */
+  function showVerdict(r: Results, signal: AbortSignal, known: TrustReport | null): void {
+    const g = bestGait(r);
+    if (!g || !r.top) return;
+    const score = r.top.score;
+    const put = (v: ScoreVerdict) => {
+      if (results !== r) return;
+      r.verdict = v;
+      badge.replaceChildren(scoreBadge(v));
+      chart.setFinal({ score, verdict: v.verdict });
+    };
+    put(CHECKING);
+    const done = (t: TrustReport) => {
+      if (results !== r) return;
+      r.trust = t;
+      if (r.final?.provenance) r.final = { ...r.final, provenance: { ...r.final.provenance, trust: trustSummary(t) } };
+      put(verdictBadge(t, 'of the best gait, with the search’s trial settings'));
+    };
+    if (known) { done(known); return; }
+    ctx.verdicts.check(r.creature, g, trustOptionsFor(r.settings.trial), signal)
+      .then(done, (e: Error) => { if (e.name !== 'AbortError') put(unchecked(`No verdict: ${e.message}`)); });
+  }
+
+  /** Each gallery card's verdict, scaled down (several cards); stale when a new run starts. */
+  function checkCards(creature: CreatureFile, gaits: GaitFile[], options: Parameters<typeof ctx.verdicts.check>[2], signal: AbortSignal): void {
+    const note = `scaled down for gallery cards: ${CARD_TRUST.members} starts, ${CARD_TRUST.cycles} cycles`;
+    // In reverse: the queue runs the newest request first, so card 1 is checked first.
+    for (let i = gaits.length - 1; i >= 0; i--) {
+      ctx.verdicts.check(creature, gaits[i], options, signal).then((t) => gallery.setVerdict(i, verdictBadge(t, note)),
+        (e: Error) => { if (e.name !== 'AbortError') gallery.setVerdict(i, unchecked(`No verdict: ${e.message}`)); });
+    }
+  }
 
   start.addEventListener('click', () => { ctx.errors.clear('optimise'); void run(); });
   stop.addEventListener('click', () => stopSearch());
@@ -281,10 +366,8 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
   return {
     get: () => Object.fromEntries(inputs.map((i) => [i.id.replace(/^opt-/, ''), i.value])),
     set(values) {
-      for (const i of inputs) {
-        const v = values[i.id.replace(/^opt-/, '')];
-        if (typeof v === 'string' || typeof v === 'number') i.value = String(v);
-      }
+      const bad = setFields(f, values);
+      if (bad.length) ctx.errors.show('optimise settings', `settings from the link or session refused (defaults kept): ${bad.join('; ')}`);
     },
     onChange: (fn) => root.addEventListener('change', fn),
   };

@@ -11,6 +11,7 @@ import type { PoseEditor } from './pose-editor.ts';
 import { loadEntry, type Entry } from './shipped.ts';
 import type { Doc, Store } from './store.ts';
 import { onUiChange, readUi } from './ui-state.ts';
+import type { Verdicts } from './verdicts.ts';
 
 export interface AppContext {
   store: Store;
@@ -18,6 +19,7 @@ export interface AppContext {
   errors: ErrorBox;
   entries: Entry[];
   editor: PoseEditor;
+  verdicts: Verdicts; // trust verdicts in Web Workers, shared by the editor and the optimiser
 }
 
 export interface Startup {

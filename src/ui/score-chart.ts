@@ -20,6 +20,7 @@ const RED = '#c0392b';
 const COLOURS = ['#3f6fb5', '#d9822b', '#2a9d55', '#a23b72', '#6b5b95', '#b8860b'];
 const MAX_RUNS = 6;
 const MIN_REDRAW_MS = 200;
+const VERDICT_COLOURS: Record<string, string> = { robust: '#1e6b3a', 'knife-edge': '#8a5a00', chaotic: '#8a1c4a', fell: '#8a1c12' };
 
 export class ScoreChart {
   readonly svg: SVGSVGElement;
@@ -55,12 +56,22 @@ export class ScoreChart {
     this.schedule();
   }
 
+  /** Marks the search's final best with its trust verdict (null: no mark). */
+  setFinal(f: { score: number; verdict: string } | null): void {
+    this.final = f;
+    this.svg.setAttribute('data-final-verdict', f?.verdict.replace(/[^a-z-]/gi, '') ?? '');
+    this.schedule();
+  }
+
+  private final: { score: number; verdict: string } | null = null;
+
   setYLabel(label: string): void {
     if (label !== this.yLabel) { this.yLabel = label; this.schedule(); }
   }
 
   clear(): void {
     this.runs = [];
+    this.final = null;
     this.svg.setAttribute('data-points', '0');
     this.schedule();
   }
@@ -138,6 +149,21 @@ export class ScoreChart {
       svg.append('text').attr('x', M.left + 8).attr('y', M.top + 10 + 14 * r).attr('fill', run.colour)
         .text(`${run.label}${Number.isFinite(best) ? ` — best ${best.toFixed(3)}` : ''}`);
     });
+    this.drawFinal(svg, x, y);
+  }
+
+  // The final best: a ring on the run that holds it, labelled with its verdict (not robust: ⚠).
+  private drawFinal(svg: d3.Selection<SVGSVGElement, unknown, null, undefined>, x: d3.ScaleLinear<number, number>, y: d3.ScaleLinear<number, number>): void {
+    const f = this.final;
+    if (!f || !Number.isFinite(f.score)) return;
+    const run = this.runs.find((r) => r.best.length && r.best[r.best.length - 1] === f.score) ?? this.runs[this.runs.length - 1];
+    const px = x(Math.max(1, run.best.length)), py = y(f.score);
+    const word = f.verdict.replace(/[^a-z-]/gi, '');
+    const colour = VERDICT_COLOURS[word] ?? '#4a5260';
+    const g = svg.append('g').attr('data-role', 'final').attr('data-verdict', word);
+    g.append('circle').attr('cx', px).attr('cy', py).attr('r', 5).attr('fill', 'none').attr('stroke', colour).attr('stroke-width', 2);
+    const label = `${word === 'robust' || word === 'checking' ? '' : '⚠ '}${f.verdict}`;
+    g.append('text').attr('x', px - 8).attr('y', py - 8).attr('text-anchor', 'end').attr('font-weight', 600).attr('fill', colour).text(label);
   }
 
   /** The chart as a standalone SVG document. */
