@@ -35,7 +35,7 @@ export class Gallery {
       const canvas = h('canvas', { width: 150, height: 96, 'aria-hidden': 'true' });
       const button = h('button', { type: 'button', class: 'card', 'data-testid': 'gallery-item',
         'aria-label': `${creature.name} random gait ${i + 1}, score ${item.score.toFixed(3)}${unit}: load into the editor` },
-      canvas, h('span', { text: `#${i + 1} · ${item.score.toFixed(3)}${unit}` }, h('span', { class: 'verdict-slot' }, scoreBadge(item.verdict))));
+      canvas, h('span', { text: `#${i + 1} · ${item.score.toFixed(3)}${unit}` }), h('span', { class: 'verdict-slot' }, scoreBadge(item.verdict)));
       button.addEventListener('click', () => {
         if (button.disabled) return;
         for (const b of this.root.querySelectorAll('.card')) b.setAttribute('aria-pressed', String(b === button));

@@ -244,7 +244,9 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
         if (p1.modes.length === 0) throw new Error(`all ${s.random} random gaits failed (${p1.fellTrials} fell); nothing to improve — try more random gaits or the fall guard off`);
         const cards = p1.modes.slice(0, s.keep).map((m) => ({ gait: toGaitFile(sp, creature.name, m.x), score: m.score, verdict: CHECKING }));
         gallery.show(creature, cards, unit);
-        checkCards(creature, cards.map((c) => c.gait), { ...trustOptions, ...CARD_TRUST }, checks.signal);
+        cardsAbort?.abort(); // the cards shown before are gone
+        cardsAbort = new AbortController();
+        checkCards(creature, cards.map((c) => c.gait), { ...trustOptions, ...CARD_TRUST }, cardsAbort.signal);
         starts = p1.modes;
       }
       phase = 'modify-and-test';
@@ -311,7 +313,8 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
     settings: JSON.parse(JSON.stringify({ ...s, seed: undefined })), ...extra,
   });
   let onPause: (on: boolean) => void = () => {};
-  let verdictAbort: AbortController | null = null;
+  let verdictAbort: AbortController | null = null; // the best's verdict: stale at the next run
+  let cardsAbort: AbortController | null = null; // the cards' verdicts: stale when new cards are shown
 
   /** The best's verdict beside the status and on the chart's final point (a known report is shown at once). */
   function showVerdict(r: Results, signal: AbortSignal, known: TrustReport | null): void {

@@ -162,7 +162,7 @@ export class ScoreChart {
     const colour = VERDICT_COLOURS[word] ?? '#4a5260';
     const g = svg.append('g').attr('data-role', 'final').attr('data-verdict', word);
     g.append('circle').attr('cx', px).attr('cy', py).attr('r', 5).attr('fill', 'none').attr('stroke', colour).attr('stroke-width', 2);
-    const label = `${word === 'robust' || word === 'checking' ? '' : '⚠ '}${f.verdict}`;
+    const label = `best · ${word === 'robust' || word === 'checking' ? '' : '⚠ '}${f.verdict}`;
     g.append('text').attr('x', px - 8).attr('y', py - 8).attr('text-anchor', 'end').attr('font-weight', 600).attr('fill', colour).text(label);
   }
 

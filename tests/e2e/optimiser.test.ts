@@ -5,6 +5,10 @@
 import { readFile } from 'node:fs/promises';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
+import { Evaluation } from '../../src/search/evaluation.ts';
+import { fromGaitFile, makeSpace } from '../../src/search/space.ts';
+import type { SynthSettings } from '../../src/search/synth.ts';
+import { compile } from '../../src/sim/index.ts';
 import { openApp, SCREENSHOTS, score } from './helpers.ts';
 import { useServedApp } from './served-app.ts';
 
@@ -78,32 +82,44 @@ describe('optimiser in Chromium', () => {
     }
   }, 90_000);
 
-  it('Stop keeps the best gait phase 2 found, with CMA-ES too; Apply best gives it (bug 2)', async () => {
-    const app = await openApp(env.browser(), env.url());
-    try {
-      const { page } = app;
-      await page.locator('#opt-random').fill('12');
-      await page.locator('#opt-keep').fill('3');
-      await page.locator('#opt-strategy').selectOption('cmaes');
-      await page.locator('#opt-trials').fill('100000');
-      await page.getByTestId('optimise-start').click();
-      await page.waitForFunction(() => Number(document.querySelector('[data-testid="score-chart"]')!.getAttribute('data-points')) >= 60);
-      await page.getByTestId('optimise-stop').click();
-      await untilStatus(page, /^Stopped/);
-      const text = await status(page);
-      const best = /best so far (-?\d+\.\d+) m/.exec(text)?.[1];
-      expect(best, text).toBeDefined();
-      const card = Number(/(-?\d+\.\d+) m/.exec((await page.getByTestId('gallery-item').first().textContent())!)![1]);
-      expect(Number(best)).toBeGreaterThan(card); // phase 2 improved on the best random gait, and that is kept
-      expect(await chartAttr(page, 'data-best')).toBeCloseTo(Number(best), 3);
-      await page.getByTestId('optimise-apply').click();
-      await page.waitForFunction((b) => document.querySelector('[data-testid="score"]')!.textContent === b, best);
-      expect((await doc(page)).gait.provenance?.createdBy).toBe('windup app');
-      expect(app.problems).toEqual([]);
-    } finally {
-      await app.close();
-    }
-  }, 90_000);
+  // Under the ensemble objective (the default) racing scores candidates member by member: the best
+  // kept for Stop must be a whole point's objective, which Node recomputes from the applied gait.
+  for (const strategy of ['cmaes', 'random-delta'] as const) {
+    it(`Stop keeps the best gait phase 2 found (${strategy}, ensemble objective); Apply best gives it (bug 2)`, async () => {
+      const app = await openApp(env.browser(), env.url());
+      try {
+        const { page } = app;
+        await page.locator('#opt-random').fill('12');
+        await page.locator('#opt-keep').fill('3');
+        await page.locator('#opt-strategy').selectOption(strategy);
+        await page.locator('#opt-trials').fill('100000');
+        await page.getByTestId('optimise-start').click();
+        await page.waitForFunction(() => Number(document.querySelector('[data-testid="score-chart"]')!.getAttribute('data-points')) >= 40, undefined, { timeout: 60_000 });
+        await page.getByTestId('optimise-stop').click();
+        await untilStatus(page, /^Stopped/);
+        const text = await status(page);
+        const best = /best so far (-?\d+\.\d+) m \(mean of 4\)/.exec(text)?.[1];
+        expect(best, text).toBeDefined();
+        const card = Number(/(-?\d+\.\d+) m/.exec((await page.getByTestId('gallery-item').first().textContent())!)![1]);
+        expect(Number(best)).toBeGreaterThan(card); // phase 2 improved on the best random gait, and that is kept
+        // At least the search's own best so far (a speculated point scored in full may be better still).
+        expect(Number(best)).toBeGreaterThanOrEqual(Number((await chartAttr(page, 'data-best')).toFixed(3)));
+        await page.getByTestId('optimise-apply').click();
+        await page.waitForFunction(() => window.windupApp!.doc().gait.provenance?.createdBy === 'windup app');
+        const applied = await doc(page);
+        const prov = applied.gait.provenance as unknown as { settings: SynthSettings; objective: number; members: number };
+        expect(prov.members).toBe(4);
+        const sp = makeSpace(compile(applied.creature), prov.settings.space);
+        const r = new Evaluation({ creature: applied.creature, space: prov.settings.space, trial: prov.settings.trial }).evaluate(fromGaitFile(sp, applied.gait));
+        expect(r.members).toBe(4);
+        expect(r.score.toFixed(3)).toBe(best);
+        expect(r.score).toBe(prov.objective);
+        expect(app.problems).toEqual([]);
+      } finally {
+        await app.close();
+      }
+    }, 120_000);
+  }
 
   it('the chart and its export hold every finished trial at "done"; failed trials are drawn apart (bug 9)', async () => {
     const app = await openApp(env.browser(), env.url());

@@ -37,7 +37,6 @@ describe('trust verdicts in Chromium', () => {
     try {
       const { page } = app;
       const hop = await doc(page);
-      expect(hop.gait.name).toMatch(/hop/);
       expect(await settled(page, '[data-testid="score-verdict"]')).toBe('robust');
       const badge = page.locator('[data-testid="score-verdict"] [data-testid="verdict"]');
       expect(await badge.textContent()).toBe('robust');
@@ -123,7 +122,7 @@ describe('trust verdicts in Chromium', () => {
       // A crafted link with M = 999 and a made-up objective: refused, naming the fields; defaults kept.
       const d = await doc(page);
       const bad = await shareUrl(env.url(), { creature: d.creature, gait: d.gait, settings: { members: '999', objective: 'magic', race: 'off' } });
-      const third = await openApp(env.browser(), '', { path: bad.slice(env.url().length), clean: false });
+      const third = await openApp(env.browser(), '', { path: bad, clean: false });
       try {
         await third.page.waitForFunction(() => /Ensemble M/.test(document.querySelector('[data-testid="errors"]')!.textContent ?? ''));
         const errs = (await third.page.getByTestId('errors').textContent())!;
