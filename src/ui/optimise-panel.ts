@@ -71,7 +71,7 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
     h('div', { class: 'grid' }, ...fields.filter((x) => x.main).map((x) => x.wrap)),
     details,
     h('div', { class: 'row' }, start, pause, stop, apply),
-    h('div', { class: 'progress' }, bar, status, badge),
+    h('div', { class: 'progress' }, bar, h('div', { class: 'status-line' }, status, badge)),
     caption, galleryEl, h('p', { class: 'hint', text: 'Click a random gait to load it into the editor; “Improve from: the editor’s gait” refines it.' }),
     chartBox, h('div', { class: 'row' }, svgButton, pngButton, clearButton));
 

@@ -92,7 +92,7 @@ describe('trust verdicts in Chromium', () => {
       expect(await page.getByTestId('score-chart').getAttribute('data-final-verdict')).toBe(best);
       await page.locator('.gallery').screenshot({ path: SCREENSHOTS + 'app-gallery-verdicts.png' });
       await page.getByTestId('score-chart').screenshot({ path: SCREENSHOTS + 'app-chart-verdict.png' });
-      await page.locator('#panel-optimise').screenshot({ path: SCREENSHOTS + 'app-optimise.png' });
+      await page.screenshot({ path: SCREENSHOTS + 'app-optimise.png' });
       expect(app.problems).toEqual([]);
     } finally {
       await app.close();

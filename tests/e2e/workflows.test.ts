@@ -132,6 +132,12 @@ describe('optimise panel', () => {
       await page.locator('#opt-random').fill('12');
       await page.locator('#opt-keep').fill('3');
       await page.locator('#opt-trials').fill('60');
+      // The paper's single trial: the scores shown are then the editor's own 4-s score, checked
+      // below (under the ensemble default, the app's default, they are means over perturbed starts:
+      // trust.test.ts and optimiser.test.ts check those).
+      await page.locator('details summary').first().click();
+      await page.locator('#opt-objective').selectOption('single');
+      await page.locator('details summary').first().click();
       await watchMainThread(page); // while the live view plays and the search runs
       await page.locator('#play').click();
       const before = await points(page);
@@ -145,7 +151,6 @@ describe('optimise panel', () => {
       expect(after).toBeGreaterThan(mid);
       expect(await page.getByTestId('gallery-item').count()).toBe(3);
       expectSmooth(await readMainThread(page, 'the search'), expect);
-      await page.screenshot({ path: SCREENSHOTS + 'app-optimise.png' });
 
       // The best gait goes to the editor, undoably, and scores what the search said.
       const status = (await page.getByTestId('optimise-status').textContent())!;
