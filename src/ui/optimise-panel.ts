@@ -273,12 +273,13 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
       const doneText = `done: ${done} / ${total} trials in ${activeSecs().toFixed(1)} s`;
       status.value = doneText + best() + failures();
       if (robustOnly) {
-        // The CLI's --require robust: the best distinct finalists, checked in order until one is robust.
+        // The CLI's --require robust: the best distinct finalists, checked in order until one is robust
+        // (part of the search: Stop or a creature change aborts it).
         const finals = finalists(sp, runs.map((r) => r.best), seen, DEFAULT_FINALISTS);
         status.value = `${doneText} · checking up to ${finals.length} finalists for a robust one…`;
         badge.replaceChildren(scoreBadge(CHECKING));
         const check = await recheckFinalists(creature, finals.map((p) => toGaitFile(sp, creature.name, p.x)), finals.map((p) => p.score), trustOptions, true,
-          { assess: (c, g, o) => ctx.verdicts.check(c, g, o, checks.signal), onProgress: (d, n) => { status.value = `${doneText} · checked ${d} of ${n} finalists…`; } });
+          { assess: (c, g, o) => ctx.verdicts.check(c, g, o, signal), onProgress: (d, n) => { status.value = `${doneText} · checked ${d} of ${n} finalists…`; } });
         const chosen = finals[check.chosen];
         res.top = { x: chosen.x, score: chosen.score };
         res.trust = check.report;

@@ -133,6 +133,16 @@ describe('trust verdicts in Chromium', () => {
       } finally {
         await third.close();
       }
+      // An old link's "Robust starts" (the legacy perturbed starts) opens as the ensemble of that size.
+      const old = await shareUrl(env.url(), { creature: d.creature, gait: d.gait, settings: { robust: '8', objective: undefined } });
+      const fourth = await openApp(env.browser(), '', { path: old });
+      try {
+        const values = await fourth.page.evaluate(() => ['objective', 'members'].map((k) => document.querySelector<HTMLInputElement>(`#opt-${k}`)!.value));
+        expect(values).toEqual(['ensemble', '8']);
+        expect(await fourth.page.locator('#opt-robust').count()).toBe(0);
+      } finally {
+        await fourth.close();
+      }
       expect(app.problems).toEqual([]);
     } finally {
       await app.close();
@@ -164,9 +174,26 @@ describe('trust verdicts in Chromium', () => {
       expect(await badge.textContent()).toMatch(/^⚠/);
       expect(await page.getByTestId('score-chart').getAttribute('data-final-verdict')).toBe(verdict);
       await page.locator('#panel-optimise').screenshot({ path: SCREENSHOTS + 'app-bug3-verdict.png' });
+
+      // The same search with "require robust": the finalists are checked in order; the result is the
+      // first robust one, or the status says none was and the best stays marked.
+      await page.locator('#opt-require').selectOption('on');
+      await page.getByTestId('optimise-start').click();
+      await untilStatus(page, /^done.*(robust finalist \d+ of \d+|no robust gait among the \d+ finalists)/, 400_000);
+      const required = (await page.getByTestId('optimise-status').textContent())!;
+      const after = await settled(page, '[data-testid="best-verdict"]');
+      console.log(`bug 3 with require robust: ${required} → ${after}`);
+      if (/robust finalist/.test(required)) expect(after).toBe('robust');
+      else expect(after).not.toBe('robust');
+      await page.getByTestId('optimise-apply').click();
+      await page.waitForFunction(() => window.windupApp!.doc().gait.provenance?.createdBy === 'windup app');
+      const prov = (await doc(page)).gait.provenance as unknown as { requireRobust: boolean; trust: { verdict: string }; finalists: unknown[] };
+      expect(prov.requireRobust).toBe(true);
+      expect(prov.trust.verdict).toBe(after);
+      expect(prov.finalists.length).toBeGreaterThan(0);
       expect(app.problems).toEqual([]);
     } finally {
       await app.close();
     }
-  }, 400_000);
+  }, 900_000);
 });
