@@ -168,8 +168,9 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
     // Under the ensemble objective raced candidates are scored as (point, member) tasks: a member's
     // score is not the point's objective, so members are gathered per point and a point counts
     // once all of them are in (combined in member order, as every evaluator does: the same number).
-    const chunk = Math.max(1, pool.workers * 4);
     const members = memberCount(s.trial);
+    const chunk = Math.max(1, Math.ceil((pool.workers * 4) / members)); // points: about 4 trials per worker
+
     const partial = new Map<string, EvalResult[]>();
     const seen: Seen[] = []; // every point scored in full, for the finalists of "require robust"
     const scored = (x: Float64Array, r: EvalResult) => {

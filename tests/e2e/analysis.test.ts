@@ -184,10 +184,15 @@ describe('analysis tab', () => {
       await page.locator('#sweep-duration').fill('4');
       await page.getByTestId('sweep-run').click();
       await page.waitForFunction(() => (document.querySelector('[data-testid="sweep-status"]')!.textContent ?? '').startsWith('done: 16 values'), null, { timeout: 90_000 });
-      const back = (await hook(page, 'sweep'))!.result!;
+      const backRun = (await hook(page, 'sweep'))!;
+      const back = backRun.result!;
       expect(back.shareOf).toEqual(['B1', 'B2']);
       expect(back.rows[0].status).toBe('fell'); // kd = 0 flips over (docs/analysis.md)
-      expect(back.rows.filter((x) => x.status === 'ok').length).toBeGreaterThan(8);
+      // Which values fall depends on the shipped gait and the ground (both re-recorded from time to
+      // time): the statuses must be Node's, with some rows upright and the falls marked.
+      const cheetah = await doc(page);
+      expect(back.rows.map((x) => x.status)).toEqual(backRun.values.map((v) => sweepRow(cheetah, 'joints.*.passive.kd', v, { duration: 4 }).status));
+      expect(back.rows.filter((x) => x.status === 'ok').length).toBeGreaterThan(0);
       expect(await page.getByTestId('chart-sweep').evaluate((e) => e.outerHTML)).toContain('>fell<');
       await page.getByTestId('chart-sweep').scrollIntoViewIfNeeded();
       await page.screenshot({ path: SCREENSHOTS + 'app-analysis-sweep.png' });

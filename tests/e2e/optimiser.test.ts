@@ -187,8 +187,15 @@ describe('optimiser in Chromium', () => {
       await page.getByTestId('optimise-start').click();
       await untilStatus(page, /^random gaits: [1-9]/);
       await page.getByTestId('optimise-pause').click();
-      await new Promise((r) => setTimeout(r, 500)); // the chunk in flight lands
-      const held = await status(page);
+      // The chunk in flight lands (under the ensemble objective a chunk is points × members, on a
+      // shared machine that can take a while), then nothing more moves.
+      let held = await status(page);
+      for (let i = 0; i < 20; i++) {
+        await new Promise((r) => setTimeout(r, 500));
+        const now = await status(page);
+        if (now === held) break;
+        held = now;
+      }
       await new Promise((r) => setTimeout(r, 1000));
       expect(await status(page)).toBe(held);
       expect(held).toMatch(/paused/);
