@@ -92,7 +92,7 @@ export function updateTargets(m: Model, s: State, ctrl: Controller): void {
   const nAct = ctrl.nAct;
   const k = s.ctrlIndex;
   const base = k * nAct;
-  const next = ((k + 1) % ctrl.nState) * nAct;
+  const next = (k + 1 === ctrl.nState ? 0 : k + 1) * nAct; // not %: an integer division every step
   const alpha = ctrl.linear ? s.ctrlTime / ctrl.durations[k] : 0;
   const poses = ctrl.poses, target = s.target, actBody = m.actBody, lo = m.rangeMin, hi = m.rangeMax;
   for (let i = 0; i < nAct; i++) {

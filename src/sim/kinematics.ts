@@ -14,39 +14,37 @@ export function updateKinematics(m: Model, s: State): void {
   const parent = m.parent, apx = m.anchorPX, apy = m.anchorPY, acx = m.anchorCX, acy = m.anchorCY, comX = m.comX, comY = m.comY;
   const ang = s.angle, cosA = s.cosA, sinA = s.sinA, ox = s.ox, oy = s.oy, px = s.px, py = s.py, cx = s.cx, cy = s.cy, v = s.v;
 
-  let angle = q[2];
-  // Portable trigonometry, not Math.*: the browser and Node must agree to the bit (fmath.ts).
+  // One loop and one call of sincos for all bodies (the root's formulas kept apart in branches):
+  // a second inlined copy of sincos left the optimiser no budget to inline its kernels.
   const sc = s.sincos;
-  sincos(angle, sc);
-  let cs = sc[1], sn = sc[0];
-  ang[0] = angle;
-  cosA[0] = cs;
-  sinA[0] = sn;
-  ox[0] = 0;
-  oy[0] = 0;
-  px[0] = 0;
-  py[0] = 0;
-  cx[0] = cs * comX[0] - sn * comY[0];
-  cy[0] = sn * comX[0] + cs * comY[0];
-  v[0] = qd[2];
-  v[1] = qd[0];
-  v[2] = qd[1];
-
-  for (let b = 1; b < n; b++) {
+  for (let b = 0; b < n; b++) {
     const p = parent[b];
-    const pc = cosA[p], ps = sinA[p];
-    // Joint point: parent's origin plus its anchor rotated into the world.
-    const jx = ox[p] + pc * apx[b] - ps * apy[b];
-    const jy = oy[p] + ps * apx[b] + pc * apy[b];
-    angle = ang[p] + q[2 + b];
-    ang[b] = angle;
+    let angle = q[2], jx = 0, jy = 0;
+    if (b > 0) {
+      const pc = cosA[p], ps = sinA[p];
+      // Joint point: parent's origin plus its anchor rotated into the world.
+      jx = ox[p] + pc * apx[b] - ps * apy[b];
+      jy = oy[p] + ps * apx[b] + pc * apy[b];
+      angle = ang[p] + q[2 + b];
+    }
+    // Portable trigonometry, not Math.*: the browser and Node must agree to the bit (fmath.ts).
     sincos(angle, sc);
-    cs = sc[1];
-    sn = sc[0];
+    const cs = sc[1], sn = sc[0];
+    ang[b] = angle;
     cosA[b] = cs;
     sinA[b] = sn;
     px[b] = jx;
     py[b] = jy;
+    if (b === 0) {
+      ox[0] = 0;
+      oy[0] = 0;
+      cx[0] = cs * comX[0] - sn * comY[0];
+      cy[0] = sn * comX[0] + cs * comY[0];
+      v[0] = qd[2];
+      v[1] = qd[0];
+      v[2] = qd[1];
+      continue;
+    }
     const bx = jx - (cs * acx[b] - sn * acy[b]);
     const by = jy - (sn * acx[b] + cs * acy[b]);
     ox[b] = bx;

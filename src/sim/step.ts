@@ -27,7 +27,12 @@ export function forward(m: Model, s: State, ctrl: Controller | null, dt: number)
 
 export function integrate(m: Model, s: State, ctrl: Controller | null, dt: number): void {
   const q = s.q, qd = s.qd, qdd = s.qdd, nDof = m.nDof;
-  for (let i = 0; i < nDof; i++) qd[i] += dt * qdd[i];
+  // q̇ then q, coordinate by coordinate in one loop (each coordinate's two updates are independent of the others').
+  for (let i = 0; i < nDof; i++) {
+    const w = qd[i] + dt * qdd[i];
+    qd[i] = w;
+    q[i] += dt * w;
+  }
   let effort = 0;
   const torque = s.torque, work = s.work, jointType = m.jointType;
   for (let b = 1; b < m.nBody; b++) {
@@ -37,7 +42,6 @@ export function integrate(m: Model, s: State, ctrl: Controller | null, dt: numbe
     if (jointType[b] === JOINT_ACTUATED) effort += tau * tau;
   }
   s.effort += effort * dt;
-  for (let i = 0; i < nDof; i++) q[i] += dt * qd[i];
   s.steps++;
   s.t = s.steps * dt; // a product, not a running sum: trace times stay exact multiples of dt
   if (ctrl) advanceController(s, ctrl, dt);
