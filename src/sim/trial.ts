@@ -43,7 +43,7 @@ export interface TrialResult {
 // How often the blow-up checks run: non-finite numbers every 16 steps (a sum over q and q̇), the
 // energy and fall-through bound every 256 (it needs the kinematics). A diverging run takes far
 // longer than that to overflow, and the checks then cost under 1 % of a step.
-const CHECK_EVERY = 16;
+const CHECK_EVERY = 16; // both powers of two (the loop masks with them)
 const ENERGY_EVERY = 256;
 
 export function runTrial(model: Model, ctrl: Controller | null, options: TrialOptions = {}): TrialResult {
@@ -89,9 +89,9 @@ export function runTrial(model: Model, ctrl: Controller | null, options: TrialOp
       break;
     }
     integrate(model, s, ctrl, dt);
-    if ((k + 1) % CHECK_EVERY === 0 || k + 1 === nSteps) {
+    if (((k + 1) & (CHECK_EVERY - 1)) === 0 || k + 1 === nSteps) { // powers of two: a mask, not a division
       reason = checkFinite(model, s);
-      if (!reason && ((k + 1) % ENERGY_EVERY === 0 || k + 1 === nSteps)) {
+      if (!reason && (((k + 1) & (ENERGY_EVERY - 1)) === 0 || k + 1 === nSteps)) {
         reason = checkEnergy(model, s, maxE);
         if (!reason) {
           centreOfMass(model, s, com); // checkEnergy brought the kinematics up to date
