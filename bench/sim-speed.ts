@@ -1,18 +1,21 @@
 // Single-thread speed of the simulator: steps/s and 4-second trials/s for the shipped creatures
 // with their gaits, and for chains of 3…24 links to show the cost per link stays flat (O(n)).
-// Figures only, printed as JSON; the machine is shared and noisy, so read ratios within one run.
+// Figures only, printed as JSON; the machine is shared and noisy, so read ratios within one run
+// (and compare two simulators with bench/sim-ab.ts, which alternates them in fresh processes).
 import { compile, compileGait, createState, makeController, runTrial, step, type Controller, type Model } from '../src/sim/index.ts';
 import { chain } from '../tests/sim/scenes.ts';
 import { loadShipped } from '../tests/shipped.ts';
 
-/** Median of `repeats` timings of `fn`, in seconds, after one warm-up call. */
+/** Median of `repeats` timings of `fn`, in seconds of this process's CPU time (on a loaded machine
+ *  wall time counts the waits for a core too), after one warm-up call. */
 function time(fn: () => void, repeats = 5): number {
   fn();
   const t: number[] = [];
   for (let i = 0; i < repeats; i++) {
-    const t0 = performance.now();
+    const t0 = process.cpuUsage();
     fn();
-    t.push((performance.now() - t0) / 1000);
+    const d = process.cpuUsage(t0);
+    t.push((d.user + d.system) / 1e6);
   }
   t.sort((a, b) => a - b);
   return t[repeats >> 1];
