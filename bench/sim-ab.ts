@@ -3,6 +3,8 @@
 // process, alternately, `rounds` times (default 5), and prints per creature the median steps/s of
 // each and their ratio B/A. Each process times 4-s trials of the shipped creatures' own gaits
 // (runTrial, state reused) in CPU time, the best of a few batches after a warm-up.
+// Keep the copy under a folder whose package.json says "type": "module" (or inside this repo):
+// elsewhere tsx loads it as CommonJS, which alone made identical code 25 % slower.
 import { execFileSync } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
