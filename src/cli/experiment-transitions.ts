@@ -1,48 +1,55 @@
 // `windup experiment transitions`: timed against event-driven pose graphs (issue 8 item 3, the
-// paper's §5–6 remedy for chaos). For each creature and seed it synthesises one timed and one
-// event-driven gait with the same budget and the same seed (both search every state's duration;
-// the event-driven one also which foot event ends each state, the durations then being
-// timeouts), and reports for each gait: the period of its Poincaré section, its largest Lyapunov
-// exponent, the single-trial score at dt and at dt/4, and its speed. A gait is counted *robust*
-// when it is period 1, λ < 0 and its dt/4 score is within 5 % of its dt score. The cost is
-// bounded by the flags (printed before the run) and the wall time is printed after it.
+// paper's §5–6 remedy for chaos). For each creature and seed it runs `windup synth` twice with the
+// same seed and budget (synth's defaults: the ensemble objective with racing; durations searched;
+// the event-driven run also searches which foot event ends each state, the durations then being
+// timeouts) and takes each result's trust verdict (src/analysis/trust.ts, computed by synth on the
+// gait it returns): period, Lyapunov exponent, single scores and ensemble means at dt, dt/2, dt/4.
+// A gait counts as *robust* here as issue 8 item 3 defines it: period 1, λ < 0, and the ensemble
+// mean at dt/4 within 5 % of the mean at dt (the verdict's word, stricter, is reported beside it).
+// Each gait is kept in the output, so a robust one can be shipped with its provenance.
 import { writeFileSync } from 'node:fs';
-import { detectPeriod } from '../analysis/periodicity.ts';
-import { largestLyapunov } from '../analysis/lyapunov.ts';
-import { poincareSection } from '../analysis/poincare.ts';
-import { sectionTolerance } from '../analysis/bifurcation.ts';
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
+import { type TrustReport, type Verdict } from '../analysis/trust.ts';
 import { createInlineEvaluator, type Evaluator } from '../search/evaluator.ts';
 import { createNodePool } from '../search/node-pool.ts';
-import { defaultSettings, synthesise } from '../search/synth.ts';
+import { defaultSettings, synthesise, type SynthSettings } from '../search/synth.ts';
 import type { Transitions } from '../search/space.ts';
-import { compile, compileGait, runTrial } from '../sim/index.ts';
 import { parseFlags, positiveInteger } from './args.ts';
 import { UserError } from './errors.ts';
 import { loadCreature } from './simulate.ts';
+import { trustReport } from './trust.ts';
 
-export const TRANSITIONS_USAGE = `usage: windup experiment transitions [--creatures luxo,bounder,cheetah] [--seeds N] [--random N] [--trials N]
-         [--cycles N] [--workers W] [--out FILE.json]
-For each creature (public/creatures/NAME.json) and seed 1…N: synthesise a timed and an event-driven gait (same
-seed and budget, durations searched), then report period, Lyapunov exponent, score at dt and dt/4, speed, and per
-creature the fraction that is robust (period 1, λ < 0, dt/4 within 5 %). Defaults: all three creatures, 10 seeds,
-random 60, trials 300, 80 cycles (40 transient), one worker per core. Limits: seeds ≤ 50, random ≤ 2000, trials ≤ 5000.`;
+export const TRANSITIONS_USAGE = `usage: windup experiment transitions [--creatures luxo,bounder,cheetah] [--seeds N] [--first-seed S]
+         [--random N] [--trials N] [--members M] [--cycles N] [--workers W] [--out FILE.json] [--csv FILE.csv]
+For each creature (public/creatures/NAME.json) and seed S…S+N−1: \`windup synth --timing durations\` with timed and
+with event transitions (same seed and budget, synth's ensemble objective), then each result's trust verdict (M
+perturbed starts, N cycles). Per creature and mode: the fraction robust by issue 8 item 3 (period 1, λ < 0,
+ensemble mean at dt/4 within 5 % of dt), the period-1 and λ < 0 counts, the verdicts, and the speeds.
+Defaults: all three creatures, 10 seeds from 1, random 100, trials 500 (synth's), members 16, cycles 120,
+one worker per core. Limits: seeds ≤ 50, random ≤ 2000, trials ≤ 5000, members ≤ 256, cycles ≤ 2000.`;
 
-const TRIAL_SECONDS = 4;
 const AGREE = 0.05;
 
 export interface GaitReport {
   creature: string; seed: number; transitions: Transitions;
-  score: number; scoreQuarterDt: number; speed: number; // m, m, m/s
-  period: number | null; lyapunovPerCycle: number; lyapunovPerSecond: number; cycleSeconds: number;
+  score: number | null; // the nominal score at dt (what `windup simulate` reports), m
+  objective: number; // the ensemble mean the search maximised
+  mean: (number | null)[]; // ensemble means at dt, dt/2, dt/4, m
+  se: (number | null)[];
+  single: (number | null)[]; // nominal scores at dt, dt/2, dt/4
+  speed: number | null; // ensemble mean at dt / trial duration, m/s
+  period: number | null; lyapunovPerSecond: number | null; lyapunovPerCycle: number | null;
   events: number; // states that end on an event
-  robust: boolean;
+  verdict: Verdict;
+  robust: boolean; // issue 8 item 3: period 1, λ < 0, mean at dt/4 within 5 % of dt
+  seconds: number; // wall time of this synth + verdict
+  gait: GaitFile;
 }
 
 export async function transitionsCommand(argv: readonly string[]): Promise<string> {
   const f = parseFlags(argv, {
-    creatures: { value: 'A,B' }, seeds: { value: 'N' }, random: { value: 'N' }, trials: { value: 'N' },
-    cycles: { value: 'N' }, workers: { value: 'W' }, out: { value: 'FILE' },
+    creatures: { value: 'A,B' }, seeds: { value: 'N' }, 'first-seed': { value: 'S' }, random: { value: 'N' }, trials: { value: 'N' },
+    members: { value: 'M' }, cycles: { value: 'N' }, workers: { value: 'W' }, out: { value: 'FILE' }, csv: { value: 'FILE' },
   });
   const names = (f.creatures ?? 'luxo,bounder,cheetah').split(',').map((s) => s.trim()).filter(Boolean);
   const creatures = names.map((n) => loadCreature(`public/creatures/${n}.json`, '--creatures'));
@@ -51,81 +58,96 @@ export async function transitionsCommand(argv: readonly string[]): Promise<strin
     if (v > max) throw new UserError(`--${flag}: must be ≤ ${max} (got ${v})`);
     return v;
   };
-  const seeds = bounded('seeds', f.seeds, 10, 50), random = bounded('random', f.random, 60, 2000);
-  const trials = bounded('trials', f.trials, 300, 5000), cycles = bounded('cycles', f.cycles, 80, 1000);
-  const workers = f.workers ? Number(f.workers) : undefined;
-  if (workers !== undefined && !(Number.isInteger(workers) && workers >= 0)) throw new UserError('--workers: must be an integer ≥ 0');
+  const seeds = bounded('seeds', f.seeds, 10, 50), firstSeed = bounded('first-seed', f['first-seed'], 1, 1000);
+  const random = bounded('random', f.random, 100, 2000), trials = bounded('trials', f.trials, 500, 5000);
+  const members = bounded('members', f.members, 16, 256), cycles = bounded('cycles', f.cycles, 120, 2000);
+  if (cycles < 2) throw new UserError('--cycles: must be ≥ 2');
+  const workers = f.workers ? Number(f.workers) : null;
+  if (workers !== null && !(Number.isInteger(workers) && workers >= 0 && workers <= 64)) throw new UserError('--workers: must be an integer in 0–64');
 
-  // The plan: synthesis trials of 4 s, plus per gait two scoring trials, a section and a
-  // Lyapunov run (two trajectories) of `cycles` cycles each.
   const gaits = creatures.length * seeds * 2;
-  const synthTrials = gaits * (random + trials + 10); // + the robustness re-check's 10 trials
   process.stderr.write(`experiment transitions: ${creatures.length} creatures × ${seeds} seeds × 2 = ${gaits} gaits, `
-    + `${synthTrials} synthesis trials of ${TRIAL_SECONDS} s (${(synthTrials * TRIAL_SECONDS).toFixed(0)} simulated s) `
-    + `+ per gait 2 trials and ${3 * cycles} cycles of analysis\n`);
+    + `each synth ${random} random + ${trials} modify-and-test candidates (ensemble objective, racing), `
+    + `then a verdict of ${members} members × 3 steps and ${cycles} cycles\n`);
 
   const t0 = performance.now();
   const reports: GaitReport[] = [];
   for (const creature of creatures) {
-    for (const transitions of ['timed', 'events'] as const) {
-      const base = defaultSettings(creature, { random, trials });
-      const space = { ...base.space, timing: 'durations' as const, transitions };
-      const job = { creature, space, trial: base.trial };
-      const ev: Evaluator = workers === 0 ? createInlineEvaluator(job) : createNodePool(job, workers ? { workers } : {});
-      try {
-        for (let seed = 1; seed <= seeds; seed++) {
-          const s = { ...defaultSettings(creature, { seed, random, trials }), space };
-          const r = await synthesise(ev, creature, s);
-          const rep = analyse(creature, r.gait, cycles);
-          reports.push({ creature: creature.name, seed, transitions, ...rep });
-          process.stderr.write(`${creature.name} seed ${seed} ${transitions}: ${JSON.stringify(rep)}\n`);
-        }
-      } finally {
-        await ev.close();
+    for (let seed = firstSeed; seed < firstSeed + seeds; seed++) {
+      for (const transitions of ['timed', 'events'] as const) {
+        const rep = await one(creature, seed, transitions, { random, trials, members, cycles, workers });
+        reports.push(rep);
+        const { gait: _g, ...brief } = rep;
+        process.stderr.write(`${JSON.stringify(brief)}\n`);
+        // Written after every gait, so a long run's results so far are on disk.
+        if (f.out) writeFileSync(f.out, JSON.stringify({ partial: true, gaits: reports }, null, 2) + '\n');
       }
     }
   }
   const seconds = (performance.now() - t0) / 1000;
   const summary = summarise(reports);
-  if (f.out) writeFileSync(f.out, JSON.stringify({ seeds, random, trials, cycles, seconds, summary, gaits: reports }, null, 2) + '\n');
-  return JSON.stringify({ experiment: 'transitions', seconds: +seconds.toFixed(1), gaits: reports.length, summary, out: f.out ?? null });
+  const budget = { seeds, firstSeed, random, trials, members, cycles, objective: 'ensemble (synth default)' };
+  if (f.out) writeFileSync(f.out, JSON.stringify({ ...budget, seconds: +seconds.toFixed(1), summary, gaits: reports }, null, 2) + '\n');
+  if (f.csv) writeFileSync(f.csv, toCsv(reports));
+  return JSON.stringify({ experiment: 'transitions', ...budget, seconds: +seconds.toFixed(1), gaits: reports.length, summary, out: f.out ?? null });
 }
 
-/** Period, Lyapunov exponent and the dt / dt/4 scores of one gait. */
-export function analyse(creature: CreatureFile, gait: GaitFile, cycles: number): Omit<GaitReport, 'creature' | 'seed' | 'transitions'> {
-  const m = compile(creature);
-  const ctrl = compileGait(m, gait);
-  const score = runTrial(m, ctrl, { duration: TRIAL_SECONDS });
-  const quarter = runTrial(m, ctrl, { duration: TRIAL_SECONDS, dt: m.dt / 4 });
-  const transient = Math.floor(cycles / 2);
-  const sec = poincareSection(m, ctrl, cycles);
-  const kept = sec.states.slice(transient);
-  const period = sec.failed ? null : detectPeriod(kept, { maxPeriod: 16, tail: kept.length, absTol: sectionTolerance(m.nDof) }).period;
-  // An event-driven cycle is not Σ durations long: per second uses the measured mean cycle time.
-  const times = sec.times.slice(transient);
-  const cycleSeconds = times.length > 1 ? (times[times.length - 1] - times[0]) / (times.length - 1) : NaN;
-  const lyap = largestLyapunov(m, ctrl, cycles - transient, transient);
-  const a = score.failed ? -Infinity : score.distance, b = quarter.failed ? -Infinity : quarter.distance;
-  const agree = Number.isFinite(a) && Number.isFinite(b) && Math.abs(b - a) <= AGREE * Math.abs(a);
+/** One `windup synth --seed S --timing durations --transitions T` and its verdict. */
+async function one(creature: CreatureFile, seed: number, transitions: Transitions,
+  o: { random: number; trials: number; members: number; cycles: number; workers: number | null }): Promise<GaitReport> {
+  const base = defaultSettings(creature, { seed, random: o.random, trials: o.trials });
+  const s: SynthSettings = { ...base, space: { ...base.space, timing: 'durations', transitions } };
+  const job = { creature, space: s.space, trial: s.trial };
+  const ev: Evaluator = o.workers === 0 ? createInlineEvaluator(job) : createNodePool(job, o.workers ? { workers: o.workers } : {});
+  const t = performance.now();
+  try {
+    const r = await synthesise(ev, creature, s, {
+      trust: { members: o.members, cycles: o.cycles },
+      assess: (c, g, opts) => trustReport({ creature: c, gait: g }, opts, o.workers),
+    });
+    return { creature: creature.name, seed, transitions, ...fromReport(r.trust), objective: r.objective,
+      events: (r.gait.events ?? []).filter((e) => e).length, seconds: +((performance.now() - t) / 1000).toFixed(1), gait: r.gait };
+  } finally {
+    await ev.close();
+  }
+}
+
+/** The numbers of a verdict this experiment reports, and its item-3 robustness. */
+export function fromReport(t: TrustReport): Pick<GaitReport, 'score' | 'mean' | 'se' | 'single' | 'speed' | 'period' | 'lyapunovPerSecond' | 'lyapunovPerCycle' | 'verdict' | 'robust'> {
+  const mean = t.steps.map((p) => p.ensemble.mean), se = t.steps.map((p) => p.ensemble.se);
+  const a = mean[0], b = mean[t.steps.length - 1];
+  const agree = a !== null && b !== null && Math.abs(b - a) <= AGREE * Math.abs(a);
+  const lam = t.lyapunov.perSecond;
   return {
-    score: a, scoreQuarterDt: b, speed: a / TRIAL_SECONDS, period,
-    lyapunovPerCycle: lyap.perCycle, lyapunovPerSecond: lyap.perCycle / cycleSeconds, cycleSeconds,
-    events: (gait.events ?? []).filter((e) => e).length,
-    robust: period === 1 && lyap.perCycle < 0 && agree,
+    score: t.steps[0].single.score, mean, se, single: t.steps.map((p) => p.single.score),
+    speed: a === null ? null : a / t.settings.duration, period: t.period, lyapunovPerSecond: lam, lyapunovPerCycle: t.lyapunov.perCycle,
+    verdict: t.verdict, robust: t.period === 1 && lam !== null && lam < 0 && agree,
   };
 }
 
-function summarise(reports: GaitReport[]) {
+const median = (xs: number[]) => (xs.length === 0 ? null : xs.length % 2 ? xs[(xs.length - 1) / 2] : (xs[xs.length / 2 - 1] + xs[xs.length / 2]) / 2);
+
+export function summarise(reports: readonly GaitReport[]) {
   const out: Record<string, unknown>[] = [];
   for (const creature of [...new Set(reports.map((r) => r.creature))]) {
     for (const transitions of ['timed', 'events'] as const) {
       const rs = reports.filter((r) => r.creature === creature && r.transitions === transitions);
-      const speeds = rs.map((r) => r.speed).filter(Number.isFinite).sort((x, y) => x - y);
-      out.push({ creature, transitions, gaits: rs.length, robust: rs.filter((r) => r.robust).length,
-        robustFraction: rs.length ? rs.filter((r) => r.robust).length / rs.length : null,
-        period1: rs.filter((r) => r.period === 1).length, negativeLyapunov: rs.filter((r) => r.lyapunovPerCycle < 0).length,
-        medianSpeed: speeds.length ? speeds[speeds.length >> 1] : null });
+      const speeds = (xs: readonly GaitReport[]) => xs.map((r) => r.speed).filter((v): v is number => v !== null).sort((x, y) => x - y);
+      const robust = rs.filter((r) => r.robust), robustSpeeds = speeds(robust), all = speeds(rs);
+      const verdicts = Object.fromEntries(['robust', 'knife-edge', 'chaotic', 'fell'].map((v) => [v, rs.filter((r) => r.verdict === v).length]));
+      out.push({ creature, transitions, gaits: rs.length, robust: robust.length, robustFraction: rs.length ? robust.length / rs.length : null,
+        period1: rs.filter((r) => r.period === 1).length, negativeLyapunov: rs.filter((r) => r.lyapunovPerSecond !== null && r.lyapunovPerSecond < 0).length,
+        verdicts, medianSpeedRobust: median(robustSpeeds), maxSpeedRobust: robustSpeeds.length ? robustSpeeds[robustSpeeds.length - 1] : null,
+        medianSpeed: median(all), maxSpeed: all.length ? all[all.length - 1] : null });
     }
   }
   return out;
 }
+
+function toCsv(reports: readonly GaitReport[]): string {
+  const head = 'creature,seed,transitions,events,score,objective,mean_dt,mean_dt2,mean_dt4,se_dt,speed,period,lyapunov_per_s,verdict,robust_item3,seconds';
+  const v = (x: number | null | undefined) => (x === null || x === undefined ? '' : String(+x.toPrecision(6)));
+  return [head, ...reports.map((r) => [r.creature, r.seed, r.transitions, r.events, v(r.score), v(r.objective), v(r.mean[0]), v(r.mean[1]), v(r.mean[2]),
+    v(r.se[0]), v(r.speed), r.period ?? '', v(r.lyapunovPerSecond), r.verdict, r.robust, r.seconds].join(','))].join('\n') + '\n';
+}
+

@@ -120,8 +120,8 @@ export class Evaluation {
   }
 
   private perturbedTrial(x: ArrayLike<number>, p: Omit<RobustStarts, 'starts'>, k: number, dt: number): TrialResult {
-    const { posesDeg, durations } = decode(this.space, x);
-    const ctrl = controllerFromDegrees(this.model, posesDeg, durations, this.job.space.interpolation === 'linear');
+    const { posesDeg, durations, events } = decode(this.space, x); // events too: an event-driven member is not its timed twin
+    const ctrl = controllerFromDegrees(this.model, posesDeg, durations, this.job.space.interpolation === 'linear', events);
     const t = this.job.trial;
     return runTrial(this.model, ctrl, {
       duration: t.duration, dt, state: this.state, fallGuard: t.fallGuard, maxRootTurnDeg: t.maxRootTurnDeg,
