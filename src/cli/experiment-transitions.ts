@@ -5,7 +5,8 @@
 // timeouts) and takes each result's trust verdict (src/analysis/trust.ts, computed by synth on the
 // gait it returns): period, Lyapunov exponent, single scores and ensemble means at dt, dt/2, dt/4.
 // A gait counts as *robust* here as issue 8 item 3 defines it: period 1, λ < 0, and the ensemble
-// mean at dt/4 within 5 % of the mean at dt (the verdict's word, stricter, is reported beside it).
+// mean at dt/4 within 5 % of the mean at dt, and not fallen (a creature that flips over and lies
+// still is period 1 with λ < 0 too); the verdict's word, stricter, is reported beside it.
 // Each gait is kept in the output, so a robust one can be shipped with its provenance.
 import { writeFileSync } from 'node:fs';
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
@@ -41,7 +42,7 @@ export interface GaitReport {
   period: number | null; lyapunovPerSecond: number | null; lyapunovPerCycle: number | null;
   events: number; // states that end on an event
   verdict: Verdict;
-  robust: boolean; // issue 8 item 3: period 1, λ < 0, mean at dt/4 within 5 % of dt
+  robust: boolean; // issue 8 item 3: period 1, λ < 0, mean at dt/4 within 5 % of dt — and not fallen (a creature lying on its back is period 1 too)
   seconds: number; // wall time of this synth + verdict
   gait: GaitFile;
 }
@@ -121,7 +122,7 @@ export function fromReport(t: TrustReport): Pick<GaitReport, 'score' | 'mean' | 
   return {
     score: t.steps[0].single.score, mean, se, single: t.steps.map((p) => p.single.score),
     speed: a === null ? null : a / t.settings.duration, period: t.period, lyapunovPerSecond: lam, lyapunovPerCycle: t.lyapunov.perCycle,
-    verdict: t.verdict, robust: t.period === 1 && lam !== null && lam < 0 && agree,
+    verdict: t.verdict, robust: t.verdict !== 'fell' && t.period === 1 && lam !== null && lam < 0 && agree,
   };
 }
 

@@ -41,7 +41,7 @@ describe('windup experiment transitions', () => {
       expect(t.steps.map((p) => p.ensemble.mean)).toEqual(g.mean);
       expect([t.period, t.lyapunov.perSecond, t.verdict]).toEqual([g.period, g.lyapunovPerSecond, g.verdict]);
       const agree = Math.abs(g.mean[2] - g.mean[0]) <= 0.05 * Math.abs(g.mean[0]);
-      expect(g.robust).toBe(g.period === 1 && g.lyapunovPerSecond < 0 && agree);
+      expect(g.robust).toBe(g.verdict !== 'fell' && g.period === 1 && g.lyapunovPerSecond < 0 && agree);
       expect(g.speed).toBeCloseTo(g.mean[0] / 4, 12);
     }
   });

@@ -20,12 +20,16 @@ describe('shipped synthesised gaits', () => {
     if (!gait.ok) return;
     const p = gait.value.provenance!;
     expect(p).toMatchObject({ metric: 'distance', createdBy: 'windup synth' });
-    for (const key of ['seed', 'appVersion', 'settings', 'robustness', 'randomBestScore']) expect(p).toHaveProperty(key);
+    for (const key of ['seed', 'appVersion', 'settings', 'randomBestScore']) expect(p).toHaveProperty(key);
+    // The re-check: the trust verdict since issue 8 (robustness, its predecessor, in older files).
+    expect('trust' in p || 'robustness' in p).toBe(true);
     const m = compile(creature.value);
     const settings = p.settings as { trial: { duration: number; dt?: number } };
     const r = runTrial(m, compileGait(m, gait.value), { duration: settings.trial.duration, dt: settings.trial.dt });
     expect(r.failed).toBe(false);
     expect(r.distance).toBe(p.score);
-    expect(p.score).toBeGreaterThan(p.randomBestScore as number);
+    // Synthesis beats random search on its own objective — unless a robust gait was required and the
+    // best robust finalist is slower than the (chaotic) best random gait.
+    if (!p.requireRobust) expect(p.objective as number).toBeGreaterThan(p.randomBestScore as number);
   });
 });
