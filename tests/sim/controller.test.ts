@@ -143,7 +143,7 @@ describe('event transitions', () => {
       s.ctrlTime = t;
       s.ctrlIndex = k;
     }
-    for (const [creature, gaitName] of [['luxo', 'luxo-hop'], ['bounder', 'bounder-bound'], ['cheetah', 'cheetah-bound']]) {
+    for (const [creature, gaitName] of [['luxo', 'luxo-hop'], ['bounder', 'bounder-bound'], ['cheetah', 'cheetah-calm-synth']]) { // timed gaits (cheetah-bound is event-driven)
       const m = compile(JSON.parse(readFileSync(`public/creatures/${creature}.json`, 'utf8')) as CreatureFile);
       const ctrl = compileGait(m, JSON.parse(readFileSync(`public/gaits/${gaitName}.json`, 'utf8')) as GaitFile);
       const a = createState(m), b = createState(m);
