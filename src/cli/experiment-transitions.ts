@@ -145,7 +145,7 @@ export function summarise(reports: readonly GaitReport[]) {
   return out;
 }
 
-function toCsv(reports: readonly GaitReport[]): string {
+export function toCsv(reports: readonly GaitReport[]): string {
   const head = 'creature,seed,transitions,events,score,objective,mean_dt,mean_dt2,mean_dt4,se_dt,speed,period,lyapunov_per_s,verdict,robust_item3,seconds';
   const v = (x: number | null | undefined) => (x === null || x === undefined ? '' : String(+x.toPrecision(6)));
   return [head, ...reports.map((r) => [r.creature, r.seed, r.transitions, r.events, v(r.score), v(r.objective), v(r.mean[0]), v(r.mean[1]), v(r.mean[2]),
