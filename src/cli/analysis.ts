@@ -11,7 +11,7 @@ import { detectPeriod, returnMap } from '../analysis/periodicity.ts';
 import { phaseTrace } from '../analysis/phase.ts';
 import { poincareSection } from '../analysis/poincare.ts';
 import { sectionTolerance } from '../analysis/bifurcation.ts';
-import { normaliseSweep, sweepRow, type SweepRow } from '../analysis/sweep.ts';
+import { MAX_SWEEP_MEMBERS, normaliseSweep, sweepRow, type Band, type SweepResult, type SweepRow } from '../analysis/sweep.ts';
 import { variableReader, variableUnit } from '../analysis/variables.ts';
 import { lineChartSvg } from '../charts/line-chart-svg.ts';
 import { scatterSvg, type PointSet } from '../charts/scatter-svg.ts';
@@ -55,42 +55,68 @@ function checkPath(files: ReturnType<typeof loadFiles>, path: string): number {
   return r.value;
 }
 
-export const SWEEP_USAGE = `usage: windup sweep --creature FILE --gait FILE --param PATH --from A --to B [--steps N] [--share J1,J2] [--duration S] [--dt S] [--workers W] [--out DIR]
+export const SWEEP_USAGE = `usage: windup sweep --creature FILE --gait FILE --param PATH --from A --to B [--steps N] [--share J1,J2] [--duration S] [--dt S]
+         [--members M] [--workers W] [--out DIR]
 PATH as in docs/analysis.md, e.g. joints.*.passive.kd, joints.B1.passive.kp, links.chest.mass, ground.friction, durations[0], period.
+--members M (≤ ${MAX_SWEEP_MEMBERS}, default 0): also M perturbed starts per value (joints ±0.5°, forward velocity ±0.01 m/s, seed 1);
+the chart then shows their mean with the min–max band, normalised to the nominal value's ensemble mean, and omits a value
+where more than half the members fell or failed.
 Writes sweep.csv, sweep.svg (speed, effort and work share normalised to the nominal value) and prints a summary.`;
+
+const BAND_COLUMNS = (name: string) => ['mean', 'se', 'min', 'max'].map((k) => `${name}.${k}`);
+const bandCells = (b: Band | undefined) => (b ? [b.mean, b.se, b.min, b.max] : [null, null, null, null]);
+
+/** The chart's series: the single trial, or with an ensemble its mean and min–max band where most members stood. */
+function sweepSeries(r: SweepResult, share: string) {
+  const xs = r.rows.map((x) => x.value);
+  const names = [['speed', 'speed'], ['effort', 'effort Σ τ²'], ['share', `work share of ${share}`]] as const;
+  return names.map(([k, label]) => {
+    if (!r.nominal.ensemble) return { label, x: xs, median: r.rows.map((x) => x[`${k}N`]) };
+    const pick = (x: SweepRow, f: keyof Band) => {
+      const e = x.ensemble!;
+      return e.up * 2 > e.members ? e[`${k}N`][f] : NaN;
+    };
+    return { label: `${label} (mean, min–max)`, x: xs, median: r.rows.map((x) => pick(x, 'mean')), lower: r.rows.map((x) => pick(x, 'min')),
+      upper: r.rows.map((x) => pick(x, 'max')) };
+  });
+}
 
 export async function sweepCommand(argv: readonly string[]): Promise<string> {
   const f = parseFlags(argv, { ...COMMON, param: { required: true, value: 'PATH' }, from: { required: true, value: 'A' }, to: { required: true, value: 'B' },
-    steps: { value: 'N' }, share: { value: 'J1,J2' }, duration: { value: 'S' }, workers: { value: 'W' } });
+    steps: { value: 'N' }, share: { value: 'J1,J2' }, duration: { value: 'S' }, workers: { value: 'W' }, members: { value: 'M' } });
   const files = loadFiles(f.creature, f.gait);
   checkPath(files, f.param);
   const values = linspace(number('from', f.from), number('to', f.to), f.steps ? positiveInteger('steps', f.steps) : 16);
   const shareOf = f.share ? f.share.split(',') : undefined;
   for (const j of shareOf ?? []) if (!files.creature.joints.some((x) => x.name === j)) throw new UserError(`--share: no joint named "${j}"`);
-  const options = { duration: f.duration ? positiveNumber('duration', f.duration, 3600) : 4, dt: f.dt ? positiveNumber('dt', f.dt, 0.01) : undefined, shareOf };
+  const members = f.members ? Number(f.members) : 0;
+  if (!(Number.isInteger(members) && members >= 0 && members <= MAX_SWEEP_MEMBERS)) throw new UserError(`--members: must be an integer in 0…${MAX_SWEEP_MEMBERS}`);
+  const options = { duration: f.duration ? positiveNumber('duration', f.duration, 3600) : 4, dt: f.dt ? positiveNumber('dt', f.dt, 0.01) : undefined, shareOf, members };
   const nominalValue = checkPath(files, f.param);
   const nominal = sweepRow(files, f.param, nominalValue, options);
   const rows = (await runValues({ kind: 'sweep', files, path: f.param, options }, values, f.workers, 'sweep')) as SweepRow[];
   const r = normaliseSweep(files, f.param, nominal, rows, options);
   const dir = outputDir(f.out ?? 'docs/analysis');
   const joints = files.creature.joints.map((j) => j.name);
-  writeCsv(outPath(dir, 'sweep.csv'), ['value', 'status', 'distance', 'speed', 'effort', 'share', 'speedN', 'effortN', 'shareN', ...joints.map((j) => `work.${j}`), 'reason'],
-    r.rows.map((x) => [x.value, x.status, x.distance, x.speed, x.effort, x.share, x.speedN, x.effortN, x.shareN, ...joints.map((j) => x.work[j] ?? null), x.reason]));
-  const xs = r.rows.map((x) => x.value);
-  const lost = r.rows.filter((x) => x.status !== 'ok');
+  const bands = ['speed', 'effort', 'share', 'speedN', 'effortN', 'shareN'] as const;
+  const ensembleHead = members > 0 ? ['members', 'up', 'fell', 'failed', ...bands.flatMap(BAND_COLUMNS)] : [];
+  writeCsv(outPath(dir, 'sweep.csv'), ['value', 'status', 'distance', 'speed', 'effort', 'share', 'speedN', 'effortN', 'shareN', ...joints.map((j) => `work.${j}`), ...ensembleHead, 'reason'],
+    r.rows.map((x) => [x.value, x.status, x.distance, x.speed, x.effort, x.share, x.speedN, x.effortN, x.shareN, ...joints.map((j) => x.work[j] ?? null),
+      ...(members > 0 ? [x.ensemble?.members ?? null, x.ensemble?.up ?? null, x.ensemble?.fell ?? null, x.ensemble?.failed ?? null, ...bands.flatMap((b) => bandCells(x.ensemble?.[b]))] : []),
+      x.reason]));
+  const lost = r.rows.filter((x) => (x.ensemble ? !(x.ensemble.up * 2 > x.ensemble.members) : x.status !== 'ok'));
   const fmt = (v: number) => String(+v.toPrecision(2));
   const lostNote = lost.length === 0 ? '' : lost.length <= 4 ? `; no line where it fell or failed: ${lost.map((x) => fmt(x.value)).join(', ')}`
     : `; no line where it fell or failed (${lost.length} values in ${fmt(lost[0].value)}–${fmt(lost[lost.length - 1].value)})`;
   const svg = lineChartSvg({ title: `${files.creature.name}: ${f.param} from ${values[0]} to ${values[values.length - 1]} (normalised to the nominal ${r.nominalValue})`,
-    xLabel: `${f.param}${lostNote}`, yLabel: 'relative to the nominal design', yZero: true, series: [
-      { label: 'speed', x: xs, median: r.rows.map((x) => x.speedN) },
-      { label: 'effort Σ τ²', x: xs, median: r.rows.map((x) => x.effortN) },
-      { label: `work share of ${r.shareOf.join(', ') || '—'}`, x: xs, median: r.rows.map((x) => x.shareN) },
-    ] });
+    xLabel: `${f.param}${lostNote}`, yLabel: members > 0 ? `relative to the nominal design (${members} perturbed starts)` : 'relative to the nominal design',
+    yZero: true, series: sweepSeries(r, r.shareOf.join(', ') || '—') });
   writeFileSync(outPath(dir, 'sweep.svg'), svg);
-  return JSON.stringify({ param: f.param, nominalValue: r.nominalValue, nominal: { speed: r.nominal.speed, effort: r.nominal.effort, share: r.nominal.share },
+  return JSON.stringify({ param: f.param, nominalValue: r.nominalValue, nominal: { speed: r.nominal.speed, effort: r.nominal.effort, share: r.nominal.share,
+    ...(r.nominal.ensemble ? { ensemble: r.nominal.ensemble } : {}) },
     shareOf: r.shareOf, values: r.rows.length, ok: r.rows.filter((x) => x.status === 'ok').length, fell: r.rows.filter((x) => x.status === 'fell').map((x) => x.value),
     failed: r.rows.filter((x) => x.status === 'failed').map((x) => x.value), invalid: r.rows.filter((x) => x.status === 'invalid').map((x) => x.value),
+    ...(members > 0 ? { members, mostFell: lost.map((x) => x.value) } : {}),
     files: [outPath(dir, 'sweep.csv'), outPath(dir, 'sweep.svg')] });
 }
 

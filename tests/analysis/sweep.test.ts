@@ -27,6 +27,35 @@ describe('parameter sweeps', () => {
   });
 });
 
+describe('parameter sweeps with an ensemble per value', () => {
+  it('keep the nominal trial bit-identical, band the members and normalise to the nominal ensemble mean', () => {
+    const files = load('luxo', 'luxo-hop');
+    const single = sweep(files, 'joints.A2.actuator.kp', [0.06, 0.08], { duration: 1 });
+    const r = sweep(files, 'joints.A2.actuator.kp', [0.06, 0.08], { duration: 1, members: 4 });
+    expect(r.rows.map((x) => x.distance)).toEqual(single.rows.map((x) => x.distance)); // the nominal start is unchanged
+    for (const row of [r.nominal, ...r.rows]) {
+      const e = row.ensemble!;
+      expect(e.members).toBe(4);
+      expect(e.up + e.fell + e.failed).toBe(4);
+      expect(e.up).toBe(4); // the shipped hop stands from every perturbed start
+      for (const b of [e.speed, e.effort, e.share]) {
+        expect(b.min).toBeLessThanOrEqual(b.mean);
+        expect(b.mean).toBeLessThanOrEqual(b.max);
+        expect(b.se).toBeGreaterThanOrEqual(0);
+      }
+      expect(e.effort.max).toBeGreaterThan(e.effort.min); // the starts do differ
+    }
+    expect(r.nominal.ensemble!.speedN.mean).toBe(1);
+    expect(r.rows[1].ensemble!.speed).toEqual(r.nominal.ensemble!.speed); // nominal value again: the same starts, bit-identical
+    // a member's start is perturbed: its effort is not the nominal start's
+    expect(r.nominal.ensemble!.effort.min === r.nominal.effort && r.nominal.ensemble!.effort.max === r.nominal.effort).toBe(false);
+  });
+
+  it('reject an ensemble size outside its bounds', () => {
+    expect(() => sweep(load('luxo', 'luxo-hop'), 'joints.A2.actuator.kp', [0.08], { duration: 0.1, members: 65 })).toThrow(/members/);
+  });
+});
+
 describe('bifurcation pipeline', () => {
   it('gives one column per value with the kept samples and a detected period', () => {
     const cols = bifurcation(load('luxo', 'luxo-hop'), 'period', [0.36, 0.5], { cycles: 30, transient: 20, variable: 'base.y' });

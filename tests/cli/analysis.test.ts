@@ -32,6 +32,22 @@ describe('analysis commands', () => {
     expect(readFileSync(join(out, 'sweep.svg'), 'utf8')).toContain('relative to the nominal design');
   });
 
+  it('sweep --members writes the ensemble bands beside the single trial and bounds M', () => {
+    const out = join(tmp, 'sweep-members');
+    const r = windup('sweep', ...LUXO, '--param', 'joints.A2.actuator.kp', '--from', '0.07', '--to', '0.09', '--steps', '2', '--duration', '0.5', '--members', '3', '--out', out);
+    expect(r.code).toBe(0);
+    const summary = JSON.parse(r.stdout);
+    expect(summary.members).toBe(3);
+    expect(summary.nominal.ensemble.up).toBe(3);
+    const [head, ...rows] = readFileSync(join(out, 'sweep.csv'), 'utf8').trim().split('\n').map((l) => l.split(','));
+    expect(head).toContain('speedN.mean');
+    expect(rows).toHaveLength(2);
+    expect(readFileSync(join(out, 'sweep.svg'), 'utf8')).toContain('3 perturbed starts');
+    const bad = windup('sweep', ...LUXO, '--param', 'joints.A2.actuator.kp', '--from', '0', '--to', '1', '--members', '65');
+    expect(bad.code).toBe(2);
+    expect(bad.stderr.trim()).toBe('--members: must be an integer in 0…64');
+  });
+
   it('period reports the shipped hop as period 1 with a negative Lyapunov exponent', () => {
     const r = windup('period', ...LUXO, '--cycles', '40', '--transient', '30', '--var', 'upper.y', '--out', join(tmp, 'period'));
     expect(r.code).toBe(0);
