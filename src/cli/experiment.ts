@@ -18,7 +18,7 @@ import { TRANSITIONS_USAGE, transitionsCommand } from './experiment-transitions.
 
 export const EXPERIMENT_USAGE = `usage: windup experiment fig6|fig7 [--out DIR] [--workers W] [--seed N] [--dt S] [--extras on|off] [--runs R] [--trials N] [--creature FILE]
          [--objective single|ensemble] [--ensemble M]
-Defaults: --out docs/experiments, one worker per core, seed 1, dt 2e-4 s (each run's final best is re-scored at dt/4
+Defaults: --out docs/experiments, one worker per core, seed 1, the creature's dt (1e-4 s; each run's final best is re-scored at dt/4
 and the agreement reported), the optimisers beyond the paper as extra lines, the paper's runs and trials
 (fig6: 6 × 500, fig7: 12 × 500), the bounder, objective single (the paper's one nominal trial; ensemble: the mean
 over M = ${DEFAULT_ENSEMBLE.members} perturbed starts with racing, as synth's default).
@@ -40,7 +40,7 @@ export async function experimentCommand(argv: readonly string[]): Promise<string
   if (f.extras && f.extras !== 'on' && f.extras !== 'off') throw new UserError(`--extras: must be on or off (got "${f.extras}")`);
   const creature = loadCreature(f.creature ?? 'public/creatures/bounder.json', '--creature');
   const seed = f.seed ? positiveInteger('seed', f.seed) : 1;
-  const dt = f.dt ? positiveNumber('dt', f.dt, 0.01) : 2e-4;
+  const dt = f.dt ? positiveNumber('dt', f.dt, 0.01) : creature.simulation.dt; // the accurate step (docs/physics.md), not a faster one
   const spec = experimentSpec(name, f.extras !== 'off');
   if (f.runs) spec.runs = positiveInteger('runs', f.runs);
   if (f.trials) spec.trials = positiveInteger('trials', f.trials);

@@ -186,9 +186,10 @@ describe('analysis tab', () => {
       await page.waitForFunction(() => (document.querySelector('[data-testid="sweep-status"]')!.textContent ?? '').startsWith('done: 16 values'), null, { timeout: 90_000 });
       const back = (await hook(page, 'sweep'))!.result!;
       expect(back.shareOf).toEqual(['B1', 'B2']);
-      expect(back.rows[0].status).toBe('fell'); // kd = 0 flips over (docs/analysis.md)
-      expect(back.rows.filter((x) => x.status === 'ok').length).toBeGreaterThan(8);
-      expect(await page.getByTestId('chart-sweep').evaluate((e) => e.outerHTML)).toContain('>fell<');
+      // the robust gait stands at every back damping, kd = 0 included (docs/analysis.md), and a damper
+      // stiffer than nominal takes work from the back
+      expect(back.rows.map((x) => x.status)).toEqual(Array(16).fill('ok'));
+      expect(back.rows[15].share).toBeLessThan(back.nominal.share);
       await page.getByTestId('chart-sweep').scrollIntoViewIfNeeded();
       await page.screenshot({ path: SCREENSHOTS + 'app-analysis-sweep.png' });
       expect(app.problems).toEqual([]);
