@@ -20,12 +20,15 @@ describe('shipped synthesised gaits', () => {
     if (!gait.ok) return;
     const p = gait.value.provenance!;
     expect(p).toMatchObject({ metric: 'distance', createdBy: 'windup synth' });
-    for (const key of ['seed', 'appVersion', 'settings', 'robustness', 'randomBestScore']) expect(p).toHaveProperty(key);
+    for (const key of ['seed', 'appVersion', 'settings', 'randomBestScore']) expect(p).toHaveProperty(key);
+    expect('robustness' in p || 'trust' in p).toBe(true); // the old re-check, or the trust verdict
     const m = compile(creature.value);
     const settings = p.settings as { trial: { duration: number; dt?: number } };
     const r = runTrial(m, compileGait(m, gait.value), { duration: settings.trial.duration, dt: settings.trial.dt });
     expect(r.failed).toBe(false);
     expect(r.distance).toBe(p.score);
-    expect(p.score).toBeGreaterThan(p.randomBestScore as number);
+    // a gait chosen for robustness (--require robust) may score below a random gait that is not robust
+    if (!p.requireRobust) expect(p.score).toBeGreaterThan(p.randomBestScore as number);
+    else expect((p.trust as { verdict: string }).verdict).toBe('robust');
   });
 });
