@@ -169,8 +169,8 @@ describe('analysis tab', () => {
       expect(lines[0]).toBe('value,status,distance,speed,effort,share,speedN,effortN,shareN,work.A1,work.A2,reason');
       expect(lines.length).toBe(5);
 
-      // The cheetah's back damping, for the picture (Fig. 11), with the gait synthesised at the
-      // nominal back (docs/analysis.md).
+      // The cheetah's back stiffness (Fig. 12), with the robust gait synthesised at the nominal back
+      // (docs/analysis.md): kp = 0 falls, every stiffer back stands.
       await page.getByTestId('creature-select').selectOption({ label: 'cheetah' });
       await page.waitForFunction(() => window.windupApp!.doc().creature.name.toLowerCase() === 'cheetah');
       await page.getByRole('tab', { name: 'Creature' }).click();
@@ -178,18 +178,17 @@ describe('analysis tab', () => {
       await page.waitForFunction(() => window.windupApp!.doc().gait.provenance?.createdBy === 'windup synth');
       await page.getByRole('tab', { name: 'Analysis' }).click();
       expect(await page.locator('#sweep-param').inputValue()).toBe('joints.*.passive.kd');
+      await page.locator('#sweep-param').selectOption('joints.*.passive.kp');
       await page.locator('#sweep-from').fill('0');
-      await page.locator('#sweep-to').fill('0.15');
+      await page.locator('#sweep-to').fill('0.5');
       await page.locator('#sweep-steps').fill('16');
       await page.locator('#sweep-duration').fill('4');
       await page.getByTestId('sweep-run').click();
       await page.waitForFunction(() => (document.querySelector('[data-testid="sweep-status"]')!.textContent ?? '').startsWith('done: 16 values'), null, { timeout: 90_000 });
       const back = (await hook(page, 'sweep'))!.result!;
       expect(back.shareOf).toEqual(['B1', 'B2']);
-      // the robust gait stands at every back damping, kd = 0 included (docs/analysis.md), and a damper
-      // stiffer than nominal takes work from the back
-      expect(back.rows.map((x) => x.status)).toEqual(Array(16).fill('ok'));
-      expect(back.rows[15].share).toBeLessThan(back.nominal.share);
+      expect(back.rows.map((x) => x.status)).toEqual(['fell', ...Array(15).fill('ok')]);
+      expect(await page.getByTestId('chart-sweep').evaluate((e) => e.outerHTML)).toContain('>fell<');
       await page.getByTestId('chart-sweep').scrollIntoViewIfNeeded();
       await page.screenshot({ path: SCREENSHOTS + 'app-analysis-sweep.png' });
       expect(app.problems).toEqual([]);
