@@ -169,8 +169,8 @@ describe('analysis tab', () => {
       expect(lines[0]).toBe('value,status,distance,speed,effort,share,speedN,effortN,shareN,work.A1,work.A2,reason');
       expect(lines.length).toBe(5);
 
-      // The cheetah's back damping, for the picture (Fig. 11), with the gait synthesised at the
-      // nominal back (docs/analysis.md).
+      // The cheetah's back stiffness (Fig. 12), with the robust gait synthesised at the nominal back
+      // (docs/analysis.md): kp = 0 falls, every stiffer back stands.
       await page.getByTestId('creature-select').selectOption({ label: 'cheetah' });
       await page.waitForFunction(() => window.windupApp!.doc().creature.name.toLowerCase() === 'cheetah');
       await page.getByRole('tab', { name: 'Creature' }).click();
@@ -178,8 +178,9 @@ describe('analysis tab', () => {
       await page.waitForFunction(() => window.windupApp!.doc().gait.provenance?.createdBy === 'windup synth');
       await page.getByRole('tab', { name: 'Analysis' }).click();
       expect(await page.locator('#sweep-param').inputValue()).toBe('joints.*.passive.kd');
+      await page.locator('#sweep-param').selectOption('joints.*.passive.kp');
       await page.locator('#sweep-from').fill('0');
-      await page.locator('#sweep-to').fill('0.15');
+      await page.locator('#sweep-to').fill('0.5');
       await page.locator('#sweep-steps').fill('16');
       await page.locator('#sweep-duration').fill('4');
       await page.getByTestId('sweep-run').click();
@@ -187,12 +188,7 @@ describe('analysis tab', () => {
       const backRun = (await hook(page, 'sweep'))!;
       const back = backRun.result!;
       expect(back.shareOf).toEqual(['B1', 'B2']);
-      expect(back.rows[0].status).toBe('fell'); // kd = 0 flips over (docs/analysis.md)
-      // Which values fall depends on the shipped gait and the ground (both re-recorded from time to
-      // time): the statuses must be Node's, with some rows upright and the falls marked.
-      const cheetah = await doc(page);
-      expect(back.rows.map((x) => x.status)).toEqual(backRun.values.map((v) => sweepRow(cheetah, 'joints.*.passive.kd', v, { duration: 4 }).status));
-      expect(back.rows.filter((x) => x.status === 'ok').length).toBeGreaterThan(0);
+      expect(back.rows.map((x) => x.status)).toEqual(['fell', ...Array(15).fill('ok')]);
       expect(await page.getByTestId('chart-sweep').evaluate((e) => e.outerHTML)).toContain('>fell<');
       await page.getByTestId('chart-sweep').scrollIntoViewIfNeeded();
       await page.screenshot({ path: SCREENSHOTS + 'app-analysis-sweep.png' });

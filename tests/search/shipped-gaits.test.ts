@@ -31,5 +31,6 @@ describe('shipped synthesised gaits', () => {
     // Synthesis beats random search on its own objective — unless a robust gait was required and the
     // best robust finalist is slower than the (chaotic) best random gait.
     if (!p.requireRobust) expect(p.objective as number).toBeGreaterThan(p.randomBestScore as number);
+    else expect((p.trust as { verdict: string }).verdict).toBe('robust');
   });
 });
