@@ -55,10 +55,11 @@ describe('trust verdict', () => {
   });
 
   it('a cheetah that flips over is "fell", although no guard ended its trials', () => {
-    // The Figs. 11/12 gait (docs/analysis.md) flips the cheetah over at kd = 0.05.
+    // The chaotic cheetah gait that stood behind Figs. 11/12 before the re-ship (kept as a fixture)
+    // flips the cheetah over at kd = 0.05.
     const cheetah: CreatureFile = read('public/creatures/cheetah.json');
     for (const j of cheetah.joints) if (j.passive) j.passive.kd = 0.05;
-    const r = assessTrust(cheetah, read('public/gaits/cheetah-calm-synth.json'), { members: 2, cycles: 24 });
+    const r = assessTrust(cheetah, read('tests/fixtures/cheetah-flips-stiff-back.gait.json'), { members: 2, cycles: 24 });
     expect(r.verdict).toBe('fell');
     expect(r.steps[0].single).toMatchObject({ failed: false, fell: true });
     expect(r.steps[0].single.score).not.toBeNull(); // the score is still what simulate reports

@@ -2,8 +2,7 @@
 // example of chaos, which must stay chaotic. Scaled down to keep the suite quick — 4 perturbed
 // starts and 60 control cycles (docs/analysis.md: the same verdicts as the full 16 and 120 on the
 // shipped gaits); the full verdict is `npm run windup -- trust --creature … --gait …`, whose
-// numbers docs/analysis.md tabulates. cheetah-calm-synth (the Figs. 11/12 gait) is checked for
-// its verdict elsewhere and only listed here.
+// numbers docs/analysis.md tabulates.
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { parseCreatureText, parseGaitText } from '../../src/formats/index.ts';
@@ -12,7 +11,7 @@ import { assessTrust } from '../../src/analysis/trust.ts';
 interface Entry { file: string; gait?: string; gaits?: string[] }
 const manifest = (JSON.parse(readFileSync('public/creatures/index.json', 'utf8')) as { creatures: Entry[] }).creatures;
 const CHAOS_EXAMPLE = 'bounder-chaotic.json';
-const ELSEWHERE = new Set(['cheetah-calm-synth.json']);
+const ELSEWHERE = new Set<string>(); // gaits whose verdict another test checks (none today)
 const shipped = manifest.flatMap((e) => (e.gaits ?? []).map((g) => ({ creature: e.file, gait: g })));
 
 function load(creatureFile: string, gaitFile: string) {
