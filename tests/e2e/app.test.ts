@@ -240,8 +240,7 @@ describe('search workers in Chromium', () => {
   it('Web Workers give bit-identical scores to worker_threads and the in-thread evaluator', async () => {
     const { readFileSync } = await import('node:fs');
     const { compile } = await import('../../src/sim/index.ts');
-    const { createInlineEvaluator } = await import('../../src/search/evaluator.ts');
-    const { createNodePool } = await import('../../src/search/node-pool.ts');
+    const { evaluateThreeWays } = await import('./three-evaluators.ts');
     const { makeSpace, randomPoint } = await import('../../src/search/space.ts');
     const { stream } = await import('../../src/search/rng.ts');
     const creature = JSON.parse(readFileSync('public/creatures/luxo.json', 'utf8'));
@@ -249,19 +248,8 @@ describe('search workers in Chromium', () => {
       trial: { duration: 1, metric: 'distance' as const, fallGuard: false } };
     const space = makeSpace(compile(creature), job.space);
     const points = Array.from({ length: 6 }, (_, i) => Array.from(randomPoint(space, stream(4, 'random', i))));
-    const inline = await createInlineEvaluator(job).evaluate(points.map((p) => Float64Array.from(p)));
-    const pool = createNodePool(job, { workers: 2 });
-    const threads = await pool.evaluate(points.map((p) => Float64Array.from(p)));
-    await pool.close();
-
-    const page = await env.browser().newPage();
-    const errors: string[] = [];
-    page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(env.url());
-    await page.waitForFunction(() => window.windupTest !== undefined);
-    const web = await page.evaluate(([j, p]) => window.windupTest!.evaluateInWorkers(j, p, 2), [job, points] as const);
-    await page.close();
-    expect(errors).toEqual([]);
+    const { inline, threads, web, pageErrors } = await evaluateThreeWays(env.browser(), env.url(), job, points);
+    expect(pageErrors).toEqual([]);
     expect(web.map((r) => r.score)).toEqual(inline.map((r) => r.score));
     expect(threads.map((r) => r.score)).toEqual(inline.map((r) => r.score));
     expect(web.map((r) => r.effort)).toEqual(inline.map((r) => r.effort));

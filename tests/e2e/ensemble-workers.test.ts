@@ -3,12 +3,11 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { DEFAULT_ENSEMBLE, type EvalJob } from '../../src/search/evaluation.ts';
-import { createInlineEvaluator } from '../../src/search/evaluator.ts';
-import { createNodePool } from '../../src/search/node-pool.ts';
 import { stream } from '../../src/search/rng.ts';
 import { makeSpace, randomPoint } from '../../src/search/space.ts';
 import { compile } from '../../src/sim/index.ts';
 import { useServedApp } from './served-app.ts';
+import { evaluateThreeWays } from './three-evaluators.ts';
 
 const env = useServedApp();
 
@@ -19,18 +18,8 @@ describe('ensemble members in Chromium', () => {
       trial: { duration: 0.5, metric: 'distance', fallGuard: false, ensemble: { ...DEFAULT_ENSEMBLE, seed: 2 } } };
     const space = makeSpace(compile(creature), job.space);
     const points = Array.from({ length: 4 }, (_, i) => Array.from(randomPoint(space, stream(6, 'random', i))));
-    const inline = await createInlineEvaluator(job).evaluate(points.map((p) => Float64Array.from(p)));
-    const pool = createNodePool(job, { workers: 2 });
-    const threads = await pool.evaluate(points.map((p) => Float64Array.from(p)));
-    await pool.close();
-    const page = await env.browser().newPage();
-    const errors: string[] = [];
-    page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(env.url());
-    await page.waitForFunction(() => window.windupTest !== undefined);
-    const web = await page.evaluate(([j, p]) => window.windupTest!.evaluateInWorkers(j, p, 2), [job, points] as const);
-    await page.close();
-    expect(errors).toEqual([]);
+    const { inline, threads, web, pageErrors } = await evaluateThreeWays(env.browser(), env.url(), job, points);
+    expect(pageErrors).toEqual([]);
     const key = (rs: typeof inline) => rs.map((r) => [r.score, r.standardError, r.memberScores, r.steps]);
     expect(inline[0].memberScores).toHaveLength(DEFAULT_ENSEMBLE.members);
     expect(key(web)).toEqual(key(inline));

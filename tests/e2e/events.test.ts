@@ -2,20 +2,13 @@
 // number fields (app walk 2026-12-15, bugs 4–6): the built app in Chromium.
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
-import { openApp, SCREENSHOTS, score } from './helpers.ts';
+import { openApp, SCREENSHOTS, score, scoreChangedFrom } from './helpers.ts';
 import { useServedApp } from './served-app.ts';
 import { scoreGait } from '../../src/ui/trial-score.ts';
 
 const env = useServedApp();
 
 const doc = (page: Page) => page.evaluate(() => window.windupApp!.doc());
-async function scoreChangedFrom(page: Page, old: string): Promise<string> {
-  await page.waitForFunction((o) => {
-    const t = document.querySelector('[data-testid="score"]')!.textContent ?? '';
-    return t !== o && /^-?\d|failed/.test(t);
-  }, old);
-  return score(page);
-}
 const message = (page: Page) => page.getByTestId('editor-message').textContent();
 
 describe('event transitions in the editor', () => {

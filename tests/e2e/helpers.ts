@@ -163,6 +163,15 @@ export async function score(page: Page): Promise<string> {
   await page.waitForFunction(() => /^-?\d|failed/.test(document.querySelector('[data-testid="score"]')!.textContent ?? ''));
   return (await page.locator('[data-testid="score"]').textContent())!;
 }
+/** Waits until the 4-s score differs from `old` (and is computed). */
+export async function scoreChangedFrom(page: Page, old: string): Promise<string> {
+  await page.waitForFunction((o) => {
+    const t = document.querySelector('[data-testid="score"]')!.textContent ?? '';
+    return t !== o && /^-?\d|failed/.test(t);
+  }, old);
+  return score(page);
+}
+
 export const pressed = (page: Page) => page.getByTestId('play').getAttribute('aria-pressed');
 
 /** Waits until the simulated time shown has reached `t` seconds. */

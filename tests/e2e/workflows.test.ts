@@ -4,21 +4,13 @@
 import { readFile } from 'node:fs/promises';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
-import { expectSmooth, openApp, readMainThread, SCREENSHOTS, score, stats, watchMainThread } from './helpers.ts';
+import { expectSmooth, openApp, readMainThread, SCREENSHOTS, score, scoreChangedFrom, stats, watchMainThread } from './helpers.ts';
 import { useServedApp } from './served-app.ts';
 
 const env = useServedApp();
 
 const doc = (page: Page) => page.evaluate(() => window.windupApp!.doc());
 const points = async (page: Page) => Number(await page.getByTestId('score-chart').getAttribute('data-points'));
-/** Waits until the 4-s score differs from `old` (and is computed). */
-async function scoreChangedFrom(page: Page, old: string): Promise<string> {
-  await page.waitForFunction((o) => {
-    const t = document.querySelector('[data-testid="score"]')!.textContent ?? '';
-    return t !== o && /^-?\d|failed/.test(t);
-  }, old);
-  return score(page);
-}
 
 describe('pose-graph editor', () => {
   it('a slider edit changes the pose, the score and the live view; ctrl-z / ctrl-shift-z undo and redo it', async () => {
