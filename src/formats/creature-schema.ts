@@ -2,6 +2,10 @@
 // Cross-references (names, the joint tree, ranges) are checked in creature-file.ts, because
 // zod skips refinements once a part has failed and we want every error of a file at once.
 import { z } from 'zod';
+
+// No code generation: zod otherwise compiles object parsers with `new Function`, which the app's
+// Content-Security-Policy (no eval) forbids; it also probes for eval, which a CSP reports.
+z.config({ jitless: true });
 import { CREATURE_FORMAT, type CreatureFile } from './types.ts';
 
 const WHAT: Record<string, string> = {

@@ -1,0 +1,60 @@
+// Every limit on what a user can give Windup, in one place (issue 9; docs/reliability.md).
+// Files, share links, the autosave, the JSON editor and CLI flags all read these, so one input is
+// held to the same bound wherever it comes from. Each is far above any real toy or run and far
+// below what would hang a tab or exhaust memory; the comment says what it protects.
+
+/** Time step, s. Below 1e-6 s a 4-s trial is 4 M steps; 1e-2 s is coarser than any stable step. */
+export const MIN_DT = 1e-6;
+export const MAX_DT = 1e-2;
+
+/** A pose's duration, s: ≥ MIN_DURATION and ≥ one time step (a state shorter than a step would be
+ *  skipped, and a ring of them would spin the controller for ever). ≤ MAX_DURATION. */
+export const MIN_DURATION = 1e-4;
+export const MAX_DURATION = 60;
+
+/** Simulated time of one trial, s, and its steps: the ceiling of every loop a trial drives
+ *  (2e7 steps is several seconds of CPU at ~3 M steps/s). */
+export const MAX_TRIAL_SECONDS = 3600;
+export const MAX_TRIAL_STEPS = 20_000_000;
+
+/** Controller states entered in one time step: with every duration ≥ one step this is never
+ *  reached; it bounds the loop even if a caller bypasses validation. */
+export const MAX_STATES_PER_STEP = 1024;
+
+/** Creature size: links (joints are links − 1), contact points per link, poses in a gait. */
+export const MAX_LINKS = 256;
+export const MAX_CONTACTS_PER_LINK = 32;
+export const MAX_POSES = 256;
+
+/** Text: names (links, joints, creatures), descriptions, any other string in a file. */
+export const MAX_NAME_LENGTH = 200;
+export const MAX_DESCRIPTION_LENGTH = 20_000;
+export const MAX_STRING_LENGTH = 100_000;
+
+/** A creature or gait file read from disk, a paste into the JSON editor, an imported file: bytes.
+ *  A file is read up to this many bytes and refused beyond, never read whole first. */
+export const MAX_FILE_BYTES = 8 * 1024 * 1024;
+
+/** JSON nesting depth (objects and arrays); a shipped gait with its provenance is under 10 deep. */
+export const MAX_JSON_DEPTH = 64;
+
+/** Problems listed per rejected file: the first ones, most telling first, then "… and K more". */
+export const MAX_PROBLEMS_SHOWN = 20;
+
+/** Parallel workers: never more than the machine's cores (CLI) or hardwareConcurrency (app). */
+export const MAX_WORKERS = 64;
+
+/** Rows of a trace (`simulate --trace`): written as a stream, one row at a time. */
+export const MAX_TRACE_ROWS = 10_000_000;
+
+/** A worker task that has not answered in this long is taken as hung: the worker is killed and
+ *  the task reported as failed (a trial at the step ceiling takes well under a minute). */
+export const WORKER_TASK_TIMEOUT_MS = 120_000;
+
+/** Undo history of the app: steps, and bytes of the snapshots it keeps. */
+export const MAX_UNDO_STEPS = 200;
+export const MAX_UNDO_BYTES = 32 * 1024 * 1024;
+
+/** Autosave: sessions kept (the newest first), and bytes of one saved session. */
+export const MAX_SAVED_SESSIONS = 5;
+export const MAX_SESSION_BYTES = 4 * 1024 * 1024;
