@@ -144,6 +144,9 @@ export class LiveView {
     g.q.set(s.q);
     for (let i = 0; i < m.nAct; i++) g.q[2 + m.actBody[i]] = pose[m.actNames[i]] * DEG;
     updateKinematics(m, g);
+    // Lifted so that no part of it is under the ground: the pose on the live root would often put
+    // the legs through the floor, where they cannot be read or grabbed.
+    g.q[1] += Math.max(0, -lowestPoint(m, g));
     return g;
   }
 
@@ -254,4 +257,15 @@ export class LiveView {
     ctx.stroke();
     ctx.restore();
   }
+}
+
+/** The lowest y (world, m) of any link end, box corner or contact point of a state. */
+export function lowestPoint(m: Model, s: State): number {
+  let low = Infinity;
+  for (let b = 0; b < m.nBody; b++) {
+    const c = s.cosA[b], sn = s.sinA[b], len = m.length[b], h = m.height[b] / 2;
+    for (const [lx, ly] of [[0, -h], [0, h], [len, -h], [len, h]]) low = Math.min(low, s.oy[b] + sn * lx + c * ly);
+  }
+  for (let i = 0; i < m.nContact; i++) low = Math.min(low, s.contactRy[i]);
+  return s.q[1] + low;
 }

@@ -23,10 +23,11 @@ function num(label: string, id: string, value: number, min: number, max: number,
   return { input, label, main, wrap: h('label', { class: 'field', for: id, title }, h('span', { text: label }), input) };
 }
 
-function choice(label: string, id: string, options: [string, string][], value: string, title?: string, main = false): Field {
+// `wide`: two grid columns, so that a long option ("random delta (c)") is not cut off.
+function choice(label: string, id: string, options: [string, string][], value: string, title?: string, main = false, wide = false): Field {
   const input = h('select', { id, title }, ...options.map(([v, t]) => h('option', { value: v, text: t })));
   input.value = value;
-  return { input, label, main, wrap: h('label', { class: 'field', for: id, title }, h('span', { text: label }), input) };
+  return { input, label, main, wrap: h('label', { class: wide ? 'field wide' : 'field', for: id, title }, h('span', { text: label }), input) };
 }
 
 export function makeFields(cores: number) {
@@ -34,8 +35,8 @@ export function makeFields(cores: number) {
     // Shown at the top of the panel (main = true).
     random: num('Random gaits N', 'opt-random', 60, 1, 10000, 1, 'Phase 1: random gaits tried once each', true),
     keep: num('Show best K', 'opt-keep', 6, 1, 12, 1, 'Distinct random gaits shown in the gallery', true),
-    from: choice('Improve from', 'opt-from', [['random', 'best random gait'], ['editor', "the editor's gait"]], 'random', undefined, true),
-    strategy: choice('Strategy', 'opt-strategy', STRATEGIES.map((s) => [s, STRATEGY_LABELS[s]]), 'random-delta', undefined, true),
+    from: choice('Improve from', 'opt-from', [['random', 'best random gait'], ['editor', "the editor's gait"]], 'random', undefined, true, true),
+    strategy: choice('Strategy', 'opt-strategy', STRATEGIES.map((s) => [s, STRATEGY_LABELS[s]]), 'random-delta', undefined, true, true),
     trials: num('Trials / run', 'opt-trials', 300, 0, 100000, 10, 'Phase 2: modify-and-test trials per run', true),
     changes: num('Changes / trial', 'opt-changes', 1, 1, 20, 1, undefined, true),
     runs: num('Runs', 'opt-runs', 1, 1, 6, 1, 'Independent phase-2 runs from the best distinct modes', true),

@@ -165,8 +165,27 @@ function drawForces(ctx: CanvasRenderingContext2D, m: Model, s: State, cam: Came
     ctx.lineTo(X(ex) - 6 * Math.cos(a + 0.4), Y(ey) - 6 * Math.sin(a + 0.4));
     ctx.stroke();
   }
+  drawForceKey(ctx, k, m.totalMass * m.gravity, cam);
   ctx.restore();
-  void cam;
+}
+
+/** The arrows' scale: a bar as long as an arrow of the creature's weight, labelled in newtons,
+ *  in the lower left corner over the ground band. */
+function drawForceKey(ctx: CanvasRenderingContext2D, k: number, weight: number, cam: Camera): void {
+  if (!(weight > 0)) return;
+  const len = weight * k * cam.scale, x = 12, y = ctx.canvas.height - 14;
+  ctx.beginPath();
+  ctx.moveTo(x, y);
+  ctx.lineTo(x + len, y);
+  ctx.moveTo(x + len - 6, y - 4);
+  ctx.lineTo(x + len, y);
+  ctx.lineTo(x + len - 6, y + 4);
+  ctx.stroke();
+  ctx.fillStyle = '#2a9d55';
+  ctx.font = '12px system-ui, sans-serif';
+  ctx.textBaseline = 'middle';
+  ctx.textAlign = 'left';
+  ctx.fillText(`${weight < 10 ? weight.toFixed(2) : weight.toFixed(1)} N (its weight)`, x + len + 6, y);
 }
 
 function drawGround(ctx: CanvasRenderingContext2D, cam: Camera, width: number, height: number,
