@@ -21,6 +21,7 @@ import { makeFields, requireRobust, setFields, STRATEGY_LABELS, synthSettings, w
 import type { AppContext } from './panels.ts';
 import { scoreBadge, type ScoreVerdict } from './score-badge.ts';
 import { ScoreChart } from './score-chart.ts';
+import { nominalScore } from './trial-score.ts';
 import { CARD_TRUST, CHECKING, unchecked, verdictBadge } from './verdicts.ts';
 
 /** The panel's settings as plain values (for share links), and a way to set them back. */
@@ -126,7 +127,8 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
   const bestGait = (r: Results): GaitFile | null => {
     if (r.final) return r.final;
     if (!r.top) return null;
-    return toGaitFile(r.space, r.name, r.top.x, { provenance: provenance(r.settings, r.top.score, { stoppedAfterTrials: r.trials }) });
+    // Running or stopped early: the best so far (its nominal score is one trial on this thread).
+    return withNominal(r.creature, toGaitFile(r.space, r.name, r.top.x, { provenance: provenance(r.settings, r.top.score, { stoppedAfterTrials: r.trials }) }), r.settings);
   };
 
   async function run(): Promise<void> {
@@ -269,7 +271,7 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
       let top = runs[0];
       for (const r of runs) if (r.best.score > top.best.score) top = r;
       res.top = { x: top.best.x, score: top.best.score };
-      res.final = toGaitFile(sp, creature.name, top.best.x, { provenance: provenance(s, top.best.score) });
+      res.final = withNominal(creature, toGaitFile(sp, creature.name, top.best.x, { provenance: provenance(s, top.best.score) }), s);
       chart.flush();
       const doneText = `done: ${done} / ${total} trials in ${activeSecs().toFixed(1)} s`;
       status.value = doneText + best() + failures();
@@ -284,7 +286,7 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
         const chosen = finals[check.chosen];
         res.top = { x: chosen.x, score: chosen.score };
         res.trust = check.report;
-        res.final = toGaitFile(sp, creature.name, chosen.x, { provenance: provenance(s, chosen.score, { requireRobust: true, finalists: check.assessed, trust: trustSummary(check.report) }) });
+        res.final = withNominal(creature, toGaitFile(sp, creature.name, chosen.x, { provenance: provenance(s, chosen.score, { requireRobust: true, finalists: check.assessed, trust: trustSummary(check.report) }) }), s);
         status.value = doneText + best() + failures() + (check.robustFound
           ? ` · robust finalist ${check.chosen + 1} of ${check.assessed.length}`
           : ` · no robust gait among the ${check.assessed.length} finalists; the best is ${check.report.verdict}`);
@@ -309,11 +311,19 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
     }
   }
 
-  const provenance = (s: SynthSettings, score: number, extra: Record<string, unknown> = {}) => ({
-    metric: s.trial.metric, score, seed: s.seed, appVersion: APP_VERSION, createdBy: 'windup app',
-    ...(memberCount(s.trial) > 1 ? { objective: score, members: memberCount(s.trial) } : {}),
+  /** As the CLI writes it: `score` is the nominal trial's (what `simulate` reproduces), `objective`
+   *  the search's score of the gait (the ensemble mean), absent when the two are the same trial. */
+  const provenance = (s: SynthSettings, objective: number, extra: Record<string, unknown> = {}) => ({
+    metric: s.trial.metric, score: objective, seed: s.seed, appVersion: APP_VERSION, createdBy: 'windup app',
+    ...(memberCount(s.trial) > 1 ? { objective, members: memberCount(s.trial) } : {}),
     settings: JSON.parse(JSON.stringify({ ...s, seed: undefined })), ...extra,
   });
+  /** The gait with its provenance `score` replaced by the nominal score (one trial on this thread). */
+  const withNominal = (creature: CreatureFile, g: GaitFile, s: SynthSettings): GaitFile => {
+    if (memberCount(s.trial) <= 1 || !g.provenance) return g;
+    const score = nominalScore(creature, g, s.trial);
+    return { ...g, provenance: { ...g.provenance, score: Number.isFinite(score) ? score : g.provenance.score, ...(Number.isFinite(score) ? {} : { nominalFailed: true }) } };
+  };
   let onPause: (on: boolean) => void = () => {};
   let verdictAbort: AbortController | null = null; // the best's verdict: stale at the next run
   let cardsAbort: AbortController | null = null; // the cards' verdicts: stale when new cards are shown

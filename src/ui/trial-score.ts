@@ -3,12 +3,22 @@
 // (score.worker.ts); where workers are unavailable it runs inline after edits settle.
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
 import { compile, compileGait, runTrial, type TrialResult } from '../sim/index.ts';
+import { scoreOf, type TrialSettings } from '../search/evaluation.ts';
 
 export const TRIAL_SECONDS = 4;
 
 export function scoreGait(creature: CreatureFile, gait: GaitFile): TrialResult {
   const model = compile(creature);
   return runTrial(model, compileGait(model, gait), { duration: TRIAL_SECONDS });
+}
+
+/** The gait's nominal score under a search's trial settings: one trial from the unperturbed start,
+ *  what `windup simulate` reproduces and what the CLI records as provenance `score` (the ensemble
+ *  objective is recorded beside it as `objective`). */
+export function nominalScore(creature: CreatureFile, gait: GaitFile, t: TrialSettings): number {
+  const model = compile(creature);
+  const r = runTrial(model, compileGait(model, gait), { duration: t.duration, dt: t.dt, fallGuard: t.fallGuard, maxRootTurnDeg: t.maxRootTurnDeg });
+  return scoreOf(r, t.metric);
 }
 
 export interface Score { distance: number; failed: boolean; reason: string | null }

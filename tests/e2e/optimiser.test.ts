@@ -8,7 +8,7 @@ import { describe, expect, it } from 'vitest';
 import { Evaluation } from '../../src/search/evaluation.ts';
 import { fromGaitFile, makeSpace } from '../../src/search/space.ts';
 import type { SynthSettings } from '../../src/search/synth.ts';
-import { compile } from '../../src/sim/index.ts';
+import { compile, compileGait, runTrial } from '../../src/sim/index.ts';
 import { openApp, SCREENSHOTS, score } from './helpers.ts';
 import { useServedApp } from './served-app.ts';
 
@@ -114,6 +114,9 @@ describe('optimiser in Chromium', () => {
         expect(r.members).toBe(4);
         expect(r.score.toFixed(3)).toBe(best);
         expect(r.score).toBe(prov.objective);
+        // `score` is the nominal trial's, as the CLI records it: what `windup simulate` reproduces.
+        const nominal = runTrial(compile(applied.creature), compileGait(compile(applied.creature), applied.gait), { duration: prov.settings.trial.duration, dt: prov.settings.trial.dt });
+        expect((prov as unknown as { score: number }).score).toBe(nominal.distance);
         expect(app.problems).toEqual([]);
       } finally {
         await app.close();
