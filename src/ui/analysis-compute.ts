@@ -6,6 +6,8 @@ import type { Files } from '../analysis/parameter-path.ts';
 import { compile, compileGait, JOINT_ACTUATED, runTrial } from '../sim/index.ts';
 import type { BifurcationColumn } from '../analysis/bifurcation.ts';
 import type { SweepResult } from '../analysis/sweep.ts';
+import { sweepTable } from '../analysis/sweep-table.ts';
+import { csvTable } from '../formats/csv.ts';
 
 export interface JointTrace {
   t: number[];
@@ -116,15 +118,15 @@ export function variableOptions(files: Files, all: boolean): string[] {
   return out;
 }
 
-/** CSV with round-trip numbers, the same columns as the CLI's (src/cli/analysis.ts). */
+/** CSV with round-trip numbers (RFC 4180 quoting, headers too: a joint may be named "knee, left"). */
 export function csv(header: string[], rows: (string | number | null)[][]): string {
-  const cell = (v: string | number | null) => (v === null ? '' : typeof v === 'number' ? String(v) : /[",\n]/.test(v) ? `"${v.replace(/"/g, '""')}"` : v);
-  return [header.join(','), ...rows.map((r) => r.map(cell).join(','))].join('\n') + '\n';
+  return csvTable(header, rows);
 }
 
+/** The columns of the CLI's sweep.csv (src/analysis/sweep-table.ts), ensemble bands included. */
 export function sweepCsv(r: SweepResult, joints: string[]): string {
-  return csv(['value', 'status', 'distance', 'speed', 'effort', 'share', 'speedN', 'effortN', 'shareN', ...joints.map((j) => `work.${j}`), 'reason'],
-    r.rows.map((x) => [x.value, x.status, x.distance, x.speed, x.effort, x.share, x.speedN, x.effortN, x.shareN, ...joints.map((j) => x.work[j] ?? null), x.reason]));
+  const t = sweepTable(r, joints);
+  return csvTable(t.header, t.rows);
 }
 
 export function bifurcationCsv(cols: BifurcationColumn[], variable: string, transient: number): string {

@@ -7,7 +7,8 @@ import { createWebAnalysisPool } from '../analysis/analysis-pools.ts';
 import type { BifurcationColumn, BifurcationOptions } from '../analysis/bifurcation.ts';
 import { getParam, linspace, setParam, type Files } from '../analysis/parameter-path.ts';
 import type { PhaseTrace } from '../analysis/phase.ts';
-import { normaliseSweep, type SweepOptions, type SweepResult, type SweepRow } from '../analysis/sweep.ts';
+import { MAX_SWEEP_MEMBERS, normaliseSweep, type SweepOptions, type SweepResult, type SweepRow } from '../analysis/sweep.ts';
+import { ensembleSweepSpec } from './analysis-sweep-chart.ts';
 import { variableUnit } from '../analysis/variables.ts';
 import { AnalysisChart, type Series } from './analysis-chart.ts';
 import { bifurcationCsv, paramUnit, parameterOptions, sweepCsv, traceGait, variableOptions, withInterpolation, type GaitTrace } from './analysis-compute.ts';
@@ -142,15 +143,17 @@ export function initAnalysisPanel(root: HTMLElement, ctx: AppContext): void {
   const sp = {
     param: select('Parameter', 'sweep-param'), from: num('From', 'sweep-from', 0, -1e9, 1e9), to: num('To', 'sweep-to', 1, -1e9, 1e9),
     steps: num('Steps', 'sweep-steps', 16, 1, 1000, 1), duration: num('Trial (s)', 'sweep-duration', 4, 0.5, 60, 0.5),
+    members: num('Starts M', 'sweep-members', 0, 0, MAX_SWEEP_MEMBERS, 1,
+      'Also M perturbed starts per value (joints ±0.5°, forward velocity ±0.01 m/s): the chart shows their mean and min–max, so a chaotic gait’s single trial is not read as the parameter’s effect (CLI --members M)'),
   };
   const sweepRun = h('button', { type: 'button', class: 'primary', 'data-testid': 'sweep-run', text: 'Run sweep' });
   const sweepCancel = h('button', { type: 'button', 'data-testid': 'sweep-cancel', text: 'Cancel', disabled: true });
   const sweepBar = h('progress', { max: 1, value: 0, 'aria-label': 'Sweep progress' });
   const sweepStatus = h('output', { class: 'status', 'data-testid': 'sweep-status', text: 'Idle.' });
   const sweepBox = h('div');
-  sections.sweep.append(h('div', { class: 'grid' }, h('div', { class: 'span2' }, sp.param.wrap), sp.from.wrap, sp.to.wrap, sp.steps.wrap, sp.duration.wrap, workers.wrap),
+  sections.sweep.append(h('div', { class: 'grid' }, h('div', { class: 'span2' }, sp.param.wrap), sp.from.wrap, sp.to.wrap, sp.steps.wrap, sp.duration.wrap, sp.members.wrap, workers.wrap),
     h('div', { class: 'row' }, sweepRun, sweepCancel), h('div', { class: 'progress' }, sweepBar, sweepStatus), sweepBox,
-    h('p', { class: 'hint', text: 'For each value, a trial of the current gait: speed, effort and the passive joints’ share of the work, each relative to the nominal value (dashed). Crosses at the bottom: trials that fell (red) or failed / invalid values (grey).' }));
+    h('p', { class: 'hint', text: 'For each value, a trial of the current gait: speed, effort and the passive joints’ share of the work, each relative to the nominal value (dashed). Crosses at the bottom: trials that fell (red) or failed / invalid values (grey). With Starts M > 0: the mean over M perturbed starts, their min and max as thin dashed lines, a cross where most of them fell.' }));
   const sweepChart = new AnalysisChart(sweepBox, 'sweep', 'Speed, effort and work share against the parameter, normalised to the nominal value');
   sp.param.input.addEventListener('change', () => setRange(sp, sp.param.input.value));
   sweepChart.addAction('CSV', 'Download the sweep as CSV (the columns of windup sweep)', 'export-sweep-csv', () => {
@@ -168,6 +171,7 @@ export function initAnalysisPanel(root: HTMLElement, ctx: AppContext): void {
     const r = run.result;
     const f = files(ctx);
     if (!r) { sweepChart.set({ xLabel: label(f, run.path), yLabel: 'relative to nominal', series: [], empty: 'Running…' }); return; }
+    if (r.nominal.ensemble) { sweepChart.set(ensembleSweepSpec(r, label(f, run.path))); return; }
     const ok = r.rows.filter((x) => x.status === 'ok');
     const xs = ok.map((x) => x.value);
     const series: Series[] = [
@@ -194,7 +198,8 @@ export function initAnalysisPanel(root: HTMLElement, ctx: AppContext): void {
     if (!nominal.ok) { ctx.errors.show('sweep', nominal.errors); return; }
     ctx.errors.clear('sweep');
     const values = linspace(Number(sp.from.input.value), Number(sp.to.input.value), Math.max(1, Math.round(Number(sp.steps.input.value))));
-    const options: SweepOptions = { duration: Number(sp.duration.input.value) || 4 };
+    const members = Math.max(0, Math.min(MAX_SWEEP_MEMBERS, Math.round(Number(sp.members.input.value) || 0)));
+    const options: SweepOptions = { duration: Number(sp.duration.input.value) || 4, ...(members > 0 ? { members } : {}) };
     const run: SweepRun = { path, values, options, result: null, done: false };
     hook.sweep = run;
     drawSweep(run);

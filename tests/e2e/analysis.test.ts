@@ -198,6 +198,41 @@ describe('analysis tab', () => {
     }
   }, 150_000);
 
+  it('a sweep with perturbed starts (Starts M) equals sweepRow with members; mean and min–max are drawn and exported', async () => {
+    const app = await openApp(env.browser(), env.url());
+    try {
+      const { page } = app;
+      await openAnalysis(page, 'sweep');
+      await page.locator('#sweep-param').selectOption('joints.A1.actuator.kp');
+      await page.locator('#sweep-from').fill('0.03');
+      await page.locator('#sweep-to').fill('0.07');
+      await page.locator('#sweep-steps').fill('3');
+      await page.locator('#sweep-duration').fill('1');
+      await page.locator('#sweep-members').fill('3');
+      await page.getByTestId('sweep-run').click();
+      await page.waitForFunction(() => (document.querySelector('[data-testid="sweep-status"]')!.textContent ?? '').startsWith('done'));
+      const run = (await hook(page, 'sweep'))!;
+      const files = await doc(page);
+      for (const [i, v] of run.values.entries()) {
+        const node = sweepRow(files, 'joints.A1.actuator.kp', v, { duration: 1, members: 3 });
+        expect(run.result!.rows[i].ensemble).toEqual(node.ensemble === undefined ? undefined : { ...node.ensemble, ...pickN(run.result!.rows[i].ensemble!) });
+        expect(run.result!.rows[i].ensemble!.speed).toEqual(node.ensemble!.speed);
+      }
+      const svg = await page.getByTestId('chart-sweep').evaluate((e) => e.outerHTML);
+      expect(svg).toContain('mean of 3, min–max');
+      const [dl] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-sweep-csv').click()]);
+      const lines = (await readFile((await dl.path())!)).toString().trim().split('\n');
+      expect(lines[0].split(',').slice(11, 15)).toEqual(['members', 'up', 'fell', 'failed']);
+      expect(lines[0].split(',')).toContain('speedN.max');
+      expect(lines.length).toBe(4);
+      await page.getByTestId('chart-sweep').scrollIntoViewIfNeeded();
+      await page.screenshot({ path: SCREENSHOTS + 'app-analysis-sweep-ensemble.png' });
+      expect(app.problems).toEqual([]);
+    } finally {
+      await app.close();
+    }
+  }, 150_000);
+
   it('phase diagram and periodicity of the current gait (in a worker)', async () => {
     const app = await openApp(env.browser(), env.url());
     try {
@@ -236,3 +271,8 @@ describe('analysis tab', () => {
     }
   }, 90_000);
 });
+
+/** The normalised bands of a row (they depend on the nominal row, which sweepRow alone does not know). */
+function pickN(e: { speedN: unknown; effortN: unknown; shareN: unknown }) {
+  return { speedN: e.speedN, effortN: e.effortN, shareN: e.shareN };
+}
