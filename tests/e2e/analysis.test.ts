@@ -147,12 +147,7 @@ describe('analysis tab', () => {
     try {
       const { page } = app;
       await openAnalysis(page, 'sweep');
-      await page.locator('#sweep-param').selectOption('joints.A1.actuator.kp');
-      await page.locator('#sweep-from').fill('0');
-      await page.locator('#sweep-to').fill('30');
-      await page.locator('#sweep-steps').fill('4');
-      await page.locator('#sweep-duration').fill('1');
-      await page.getByTestId('sweep-run').click();
+      await runSweep(page, 'joints.A1.actuator.kp', 0, 30, 4, 1);
       await page.waitForFunction(() => (document.querySelector('[data-testid="sweep-status"]')!.textContent ?? '').startsWith('done'));
       const run = (await hook(page, 'sweep'))!;
       const files = await doc(page);
@@ -178,12 +173,7 @@ describe('analysis tab', () => {
       await page.waitForFunction(() => window.windupApp!.doc().gait.provenance?.createdBy === 'windup synth');
       await page.getByRole('tab', { name: 'Analysis' }).click();
       expect(await page.locator('#sweep-param').inputValue()).toBe('joints.*.passive.kd');
-      await page.locator('#sweep-param').selectOption('joints.*.passive.kp');
-      await page.locator('#sweep-from').fill('0');
-      await page.locator('#sweep-to').fill('0.5');
-      await page.locator('#sweep-steps').fill('16');
-      await page.locator('#sweep-duration').fill('4');
-      await page.getByTestId('sweep-run').click();
+      await runSweep(page, 'joints.*.passive.kp', 0, 0.5, 16, 4);
       await page.waitForFunction(() => (document.querySelector('[data-testid="sweep-status"]')!.textContent ?? '').startsWith('done: 16 values'), null, { timeout: 90_000 });
       const backRun = (await hook(page, 'sweep'))!;
       const back = backRun.result!;
@@ -203,13 +193,7 @@ describe('analysis tab', () => {
     try {
       const { page } = app;
       await openAnalysis(page, 'sweep');
-      await page.locator('#sweep-param').selectOption('joints.A1.actuator.kp');
-      await page.locator('#sweep-from').fill('0.03');
-      await page.locator('#sweep-to').fill('0.07');
-      await page.locator('#sweep-steps').fill('3');
-      await page.locator('#sweep-duration').fill('1');
-      await page.locator('#sweep-members').fill('3');
-      await page.getByTestId('sweep-run').click();
+      await runSweep(page, 'joints.A1.actuator.kp', 0.03, 0.07, 3, 1, 3);
       await page.waitForFunction(() => (document.querySelector('[data-testid="sweep-status"]')!.textContent ?? '').startsWith('done'));
       const run = (await hook(page, 'sweep'))!;
       const files = await doc(page);
@@ -275,4 +259,12 @@ describe('analysis tab', () => {
 /** The normalised bands of a row (they depend on the nominal row, which sweepRow alone does not know). */
 function pickN(e: { speedN: unknown; effortN: unknown; shareN: unknown }) {
   return { speedN: e.speedN, effortN: e.effortN, shareN: e.shareN };
+}
+
+/** Fills the sweep form and starts the sweep (members: Starts M, absent = the single trial). */
+async function runSweep(page: Page, param: string, from: number, to: number, steps: number, duration: number, members?: number): Promise<void> {
+  await page.locator('#sweep-param').selectOption(param);
+  for (const [id, v] of [['from', from], ['to', to], ['steps', steps], ['duration', duration], ['members', members ?? 0]] as const)
+    await page.locator(`#sweep-${id}`).fill(String(v));
+  await page.getByTestId('sweep-run').click();
 }
