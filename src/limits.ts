@@ -51,6 +51,10 @@ export const MAX_TRACE_ROWS = 10_000_000;
  *  the task reported as failed (a trial at the step ceiling takes well under a minute). */
 export const WORKER_TASK_TIMEOUT_MS = 120_000;
 
+/** A worker that has not loaded and built its job ('ready') in this long is taken as hung too
+ *  (loading the modules and compiling the creature takes about a second). */
+export const WORKER_START_TIMEOUT_MS = 60_000;
+
 /** Undo history of the app: steps, and bytes of the snapshots it keeps. */
 export const MAX_UNDO_STEPS = 200;
 export const MAX_UNDO_BYTES = 32 * 1024 * 1024;

@@ -1,6 +1,8 @@
 // Pools of analysis workers: worker_threads for the CLI, Web Workers for the app. A bifurcation
 // diagram of hundreds of values, or a sweep, runs its values in parallel with progress and cancel.
-import { TaskPool } from '../search/pool.ts';
+// The same watchdog and worker cap as the search's pools (src/search/pool.ts).
+import { poolSize, TaskPool, type PoolOptions } from '../search/pool.ts';
+import { webCores, wrapWebWorker } from '../search/web-pool.ts';
 import { analysisRunner, failedAnalysis, type AnalysisJob, type AnalysisResult } from './analysis-job.ts';
 
 export type AnalysisPool = TaskPool<AnalysisJob, number, AnalysisResult>;
@@ -20,15 +22,7 @@ export function inlineAnalysis(job: AnalysisJob): { run(values: readonly number[
   };
 }
 
-export function createWebAnalysisPool(job: AnalysisJob, workers?: number): AnalysisPool {
-  const cores = typeof navigator !== 'undefined' ? navigator.hardwareConcurrency || 2 : 2;
-  return new TaskPool(job, () => {
-    const w = new Worker(new URL('./analysis.worker.web.ts', import.meta.url), { type: 'module' });
-    return {
-      post: (m, transfer) => w.postMessage(m, transfer ?? []),
-      onMessage: (listener) => w.addEventListener('message', (e) => listener(e.data)),
-      onDeath: (listener) => w.addEventListener('error', (e) => { e.preventDefault(); listener(e.message || 'worker error'); }),
-      terminate: () => w.terminate(),
-    };
-  }, Math.max(1, workers ?? cores - 1), failedAnalysis(job));
+export function createWebAnalysisPool(job: AnalysisJob, workers?: number, options: PoolOptions = {}): AnalysisPool {
+  const spawn = () => wrapWebWorker<AnalysisJob, number, AnalysisResult>(new Worker(new URL('./analysis.worker.web.ts', import.meta.url), { type: 'module' }));
+  return new TaskPool(job, spawn, poolSize(workers, webCores(), 1), failedAnalysis(job), options);
 }

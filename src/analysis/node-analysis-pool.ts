@@ -1,11 +1,12 @@
-// worker_threads pool for analysis tasks (the CLI): one worker per core by default.
+// worker_threads pool for analysis tasks (the CLI): one worker per core by default, never more.
 import { availableParallelism } from 'node:os';
 import { spawnNodeWorker } from '../search/node-pool.ts';
-import { TaskPool } from '../search/pool.ts';
+import { poolSize, TaskPool, type PoolOptions } from '../search/pool.ts';
 import { failedAnalysis, type AnalysisJob, type AnalysisResult } from './analysis-job.ts';
 
 const WORKER = new URL('./analysis.worker.node.mjs', import.meta.url);
 
-export function createNodeAnalysisPool(job: AnalysisJob, workers?: number): TaskPool<AnalysisJob, number, AnalysisResult> {
-  return new TaskPool(job, () => spawnNodeWorker<AnalysisJob, number, AnalysisResult>(WORKER), Math.max(1, workers ?? availableParallelism()), failedAnalysis(job));
+export function createNodeAnalysisPool(job: AnalysisJob, workers?: number, options: PoolOptions & { workerUrl?: URL } = {}): TaskPool<AnalysisJob, number, AnalysisResult> {
+  const url = options.workerUrl ?? WORKER;
+  return new TaskPool(job, () => spawnNodeWorker<AnalysisJob, number, AnalysisResult>(url), poolSize(workers, availableParallelism()), failedAnalysis(job), options);
 }

@@ -1,20 +1,27 @@
-// The worker_threads backend (Node: the CLI, benchmarks, tests): one worker per core by default.
-// Workers run the TypeScript sources through tsx (registered by the .mjs bootstrap), the same
-// loader the CLI runs under.
+// The worker_threads backend (Node: the CLI, benchmarks, tests): one worker per core by default,
+// never more than the cores. Workers run the TypeScript sources through tsx (registered by the
+// .mjs bootstrap), the same loader the CLI runs under.
 import { availableParallelism } from 'node:os';
 import { Worker } from 'node:worker_threads';
 import type { EvalJob } from './evaluation.ts';
-import { WorkerPool, type WorkerLike } from './pool.ts';
+import { poolSize, WorkerPool, type PoolOptions, type WorkerLike } from './pool.ts';
 import type { FromWorker } from './protocol.ts';
 
 const DEFAULT_WORKER = new URL('./eval.worker.node.mjs', import.meta.url);
 
-export function createNodePool(job: EvalJob, options: { workers?: number; workerUrl?: URL } = {}): WorkerPool {
-  const url = options.workerUrl ?? DEFAULT_WORKER;
-  return new WorkerPool(job, () => spawnNodeWorker(url), Math.max(1, options.workers ?? availableParallelism()));
+export interface NodePoolOptions extends PoolOptions {
+  workers?: number;
+  /** Another worker entry (tests: workers that crash or hang on purpose). */
+  workerUrl?: URL;
 }
 
-/** A worker_thread running `url` (a .mjs bootstrap that registers tsx), as the pool sees workers. */
+export function createNodePool(job: EvalJob, options: NodePoolOptions = {}): WorkerPool {
+  const url = options.workerUrl ?? DEFAULT_WORKER;
+  return new WorkerPool(job, () => spawnNodeWorker(url), poolSize(options.workers, availableParallelism()), options);
+}
+
+/** A worker_thread running `url` (a .mjs bootstrap that registers tsx), as the pool sees workers.
+ *  Any exit the pool did not ask for is a death, with or without an error event before it. */
 export function spawnNodeWorker<J, T, R>(url: URL): WorkerLike<J, T, R> {
   const w = new Worker(url);
   let dead = false;

@@ -3,7 +3,11 @@
 // interface) and the analysis's sweep values and bifurcation columns. Each worker gets the job
 // once, then one task at a time; batches from concurrent callers (independent runs) share the
 // queue, which keeps every worker busy. A worker that dies is replaced and its task retried once,
-// then reported failed; the rest goes on.
+// then reported failed; the rest goes on. Every task has a watchdog: a worker that has not answered
+// in `timeoutMs` is killed and replaced and its task reported failed (not retried: a hang on an
+// input hangs again). It is the only way to see a Web Worker that went silent (self.close() or a
+// crash fires no event), and it ends a trial that never finishes.
+import { MAX_WORKERS, WORKER_START_TIMEOUT_MS, WORKER_TASK_TIMEOUT_MS } from '../limits.ts';
 import { abortError, evaluateByMembers, type EvaluateOptions, type Evaluator, type Task as EvalTask } from './evaluator.ts';
 import type { EvalJob, EvalResult, MemberTask } from './evaluation.ts';
 import type { FromWorker, ToWorker } from './protocol.ts';
@@ -28,7 +32,29 @@ interface Slot<J, T, R> {
   worker: WorkerLike<J, T, R>;
   ready: boolean;
   task: Task<T, R> | null;
+  /** The watchdog of the task in hand, or of the start-up (until 'ready'). */
+  timer: ReturnType<typeof setTimeout> | null;
 }
+
+export interface PoolOptions {
+  /** ms a worker may take over one task before it is taken as hung. */
+  timeoutMs?: number;
+  /** ms a worker may take to load and build the job ('ready'). */
+  startTimeoutMs?: number;
+}
+
+/**
+ * Workers a pool makes: the request (by default the cores less `spare`, kept for the UI), never
+ * more than the cores or MAX_WORKERS, never fewer than 1 — `--workers 1000` or a crafted share
+ * link gets the machine's cores, not 1000 threads.
+ */
+export function poolSize(requested: number | undefined, cores: number, spare = 0): number {
+  const c = Number.isFinite(cores) && cores >= 1 ? Math.floor(cores) : 1;
+  const want = requested !== undefined && Number.isFinite(requested) ? Math.floor(requested) : c - spare;
+  return Math.max(1, Math.min(want, c, MAX_WORKERS));
+}
+
+const seconds = (ms: number) => `${Number((ms / 1000).toPrecision(3))} s`;
 
 const MAX_START_FAILURES = 3;
 
@@ -58,21 +84,55 @@ export class TaskPool<J, T, R> {
   }
   private startFailures = 0;
   private broken: string | null = null;
+  private readonly timeoutMs: number;
+  private readonly startTimeoutMs: number;
+  /** Workers that were killed for not answering in time (counted in `deaths` too). */
+  timeouts = 0;
+  /** Workers made by this pool and not yet terminated or dead: 0 after close(). */
+  live = 0;
+  readonly workers: number;
 
-  constructor(private readonly job: J, private readonly spawn: () => WorkerLike<J, T, R>, readonly workers: number,
-    private readonly failed: (reason: string, task: T) => R) {
-    for (let i = 0; i < workers; i++) this.slots.push(this.start());
+  constructor(private readonly job: J, private readonly spawn: () => WorkerLike<J, T, R>, workers: number,
+    private readonly failed: (reason: string, task: T) => R, options: PoolOptions = {}) {
+    this.workers = Number.isFinite(workers) ? poolSize(workers, MAX_WORKERS) : 1; // the backends cap it at the cores
+    this.timeoutMs = options.timeoutMs ?? WORKER_TASK_TIMEOUT_MS;
+    this.startTimeoutMs = options.startTimeoutMs ?? WORKER_START_TIMEOUT_MS;
+    for (let i = 0; i < this.workers; i++) this.slots.push(this.start());
   }
 
   private start(): Slot<J, T, R> {
-    const slot: Slot<J, T, R> = { worker: this.spawn(), ready: false, task: null };
+    const slot: Slot<J, T, R> = { worker: this.spawn(), ready: false, task: null, timer: null };
+    this.live++;
     slot.worker.onMessage((m) => this.onMessage(slot, m));
     slot.worker.onDeath((why) => this.onDeath(slot, why));
     slot.worker.post({ type: 'init', job: this.job });
+    this.watch(slot, `worker did not start within ${seconds(this.startTimeoutMs)}`, this.startTimeoutMs);
     return slot;
   }
 
+  private watch(slot: Slot<J, T, R>, why: string, ms = this.timeoutMs): void {
+    if (slot.timer !== null) clearTimeout(slot.timer);
+    slot.timer = setTimeout(() => {
+      slot.timer = null;
+      this.timeouts++;
+      this.onDeath(slot, why, false);
+    }, ms);
+  }
+
+  private unwatch(slot: Slot<J, T, R>): void {
+    if (slot.timer !== null) clearTimeout(slot.timer);
+    slot.timer = null;
+  }
+
+  private kill(slot: Slot<J, T, R>): void {
+    this.unwatch(slot);
+    slot.worker.terminate();
+    this.live--;
+  }
+
   private onMessage(slot: Slot<J, T, R>, m: FromWorker<R>): void {
+    if (!this.slots.includes(slot)) return; // a replaced worker's last words
+    this.unwatch(slot);
     if (m.type === 'ready') slot.ready = true;
     else {
       const task = slot.task;
@@ -83,13 +143,16 @@ export class TaskPool<J, T, R> {
       }
       if (task && m.type === 'result' && m.id === task.id) task.done(m.result);
       else if (task && m.type === 'error') task.done(this.failed(`error in the worker: ${m.message}`, task.x));
+      else if (task) task.done(this.failed(`the worker answered task ${m.type === 'result' ? m.id : '?'} instead of ${task.id}`, task.x));
     }
     this.dispatch();
   }
 
-  private onDeath(slot: Slot<J, T, R>, why: string): void {
+  /** The worker in `slot` died (`retry`: its task may run again) or hung (it is killed here). */
+  private onDeath(slot: Slot<J, T, R>, why: string, retry = true): void {
     const i = this.slots.indexOf(slot);
     if (i < 0) return;
+    this.kill(slot);
     this.deaths++;
     if (slot.task) this.setBusy(-1);
     // A worker that dies before it is ready will die again (a load error): after a few in a row,
@@ -98,7 +161,8 @@ export class TaskPool<J, T, R> {
     if (this.startFailures >= MAX_START_FAILURES) {
       this.closed = true;
       this.broken = `workers fail to start (${why})`;
-      for (const s of this.slots) s.worker.terminate();
+      for (const s of this.slots) if (s !== slot) this.kill(s);
+      this.slots.length = 0;
       const waiting = this.queue.splice(0);
       if (slot.task) waiting.push(slot.task);
       for (const t of waiting) t.done(this.failed(this.broken, t.x));
@@ -107,7 +171,8 @@ export class TaskPool<J, T, R> {
     const task = slot.task;
     if (task) {
       task.attempts++;
-      if (task.attempts <= 1) this.queue.unshift(task);
+      if (!retry) task.done(this.failed(why, task.x));
+      else if (task.attempts <= 1) this.queue.unshift(task);
       else task.done(this.failed(`worker died twice on this task (${why})`, task.x));
     }
     if (!this.closed) this.slots[i] = this.start();
@@ -120,6 +185,7 @@ export class TaskPool<J, T, R> {
       const task = this.queue.shift()!;
       slot.task = task;
       this.setBusy(1);
+      this.watch(slot, `worker timed out after ${seconds(this.timeoutMs)}`);
       // The caller keeps its array; a copy is transferred.
       if (task.x instanceof Float64Array) {
         const copy = Float64Array.from(task.x) as T & Float64Array;
@@ -174,7 +240,7 @@ export class TaskPool<J, T, R> {
 
   async close(): Promise<void> {
     this.closed = true;
-    for (const slot of this.slots) slot.worker.terminate();
+    for (const slot of this.slots) this.kill(slot);
     this.slots.length = 0;
   }
 }
@@ -185,8 +251,8 @@ function isMemberTask(x: unknown): x is MemberTask {
 
 /** The search's pool: points (split into their members, one trial per task) in, scores out. */
 export class WorkerPool extends TaskPool<EvalJob, MemberTask, EvalResult> implements Evaluator {
-  constructor(private readonly evalJob: EvalJob, spawn: () => WorkerLike, workers: number) {
-    super(evalJob, spawn, workers, failedResult);
+  constructor(private readonly evalJob: EvalJob, spawn: () => WorkerLike, workers: number, options: PoolOptions = {}) {
+    super(evalJob, spawn, workers, failedResult, options);
   }
 
   evaluate(tasks: readonly EvalTask[], options: EvaluateOptions = {}): Promise<EvalResult[]> {

@@ -1,18 +1,26 @@
-// The Web Worker backend (browser): one worker per core less one for the UI.
-import type { EvalJob } from './evaluation.ts';
-import { WorkerPool, type WorkerLike } from './pool.ts';
-import type { FromWorker } from './protocol.ts';
+// The Web Worker backend (browser): one worker per core less one for the UI, never more than
+// hardwareConcurrency. A Web Worker that closes itself or is killed fires no event at all: the
+// pool's per-task watchdog is what notices it.
+import type { EvalJob, EvalResult, MemberTask } from './evaluation.ts';
+import { poolSize, WorkerPool, type PoolOptions, type WorkerLike } from './pool.ts';
+import type { FromWorker, ToWorker } from './protocol.ts';
 
-export function createWebPool(job: EvalJob, workers?: number): WorkerPool {
-  const spawn = (): WorkerLike => {
-    const w = new Worker(new URL('./eval.worker.web.ts', import.meta.url), { type: 'module' });
-    return {
-      post: (m, transfer) => w.postMessage(m, transfer ?? []),
-      onMessage: (listener) => w.addEventListener('message', (e: MessageEvent<FromWorker>) => listener(e.data)),
-      onDeath: (listener) => w.addEventListener('error', (e) => { e.preventDefault(); listener(e.message || 'worker error'); }),
-      terminate: () => w.terminate(),
-    };
+/** Wraps a Web Worker as the pool sees workers; an 'error' event (a load or uncaught error) is a death. */
+export function wrapWebWorker<J = EvalJob, T = MemberTask, R = EvalResult>(w: Worker): WorkerLike<J, T, R> {
+  return {
+    post: (m: ToWorker<J, T>, transfer?: ArrayBuffer[]) => w.postMessage(m, transfer ?? []),
+    onMessage: (listener) => w.addEventListener('message', (e: MessageEvent<FromWorker<R>>) => listener(e.data)),
+    onDeath: (listener) => w.addEventListener('error', (e) => { e.preventDefault(); listener(e.message || 'worker error'); }),
+    terminate: () => w.terminate(),
   };
-  const cores = typeof navigator !== 'undefined' ? navigator.hardwareConcurrency || 2 : 2;
-  return new WorkerPool(job, spawn, Math.max(1, workers ?? cores - 1));
+}
+
+/** The browser's cores (hardwareConcurrency), 2 if it does not say. */
+export function webCores(): number {
+  return typeof navigator !== 'undefined' ? navigator.hardwareConcurrency || 2 : 2;
+}
+
+export function createWebPool(job: EvalJob, workers?: number, options: PoolOptions = {}): WorkerPool {
+  const spawn = () => wrapWebWorker(new Worker(new URL('./eval.worker.web.ts', import.meta.url), { type: 'module' }));
+  return new WorkerPool(job, spawn, poolSize(workers, webCores(), 1), options);
 }
