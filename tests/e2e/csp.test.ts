@@ -46,10 +46,10 @@ async function files(dir: string): Promise<string[]> {
   return (await readdir(dir, { recursive: true, withFileTypes: true })).filter((e) => e.isFile()).map((e) => path.join(e.parentPath, e.name));
 }
 
-interface Watched { app: App; violations(): Promise<string[]>; foreign: string[] }
+interface Watched { app: App; violations(): Promise<string[]>; foreign: string[]; requests: string[]; workers: { url: string; closed: boolean }[] }
 
 /** A fresh context that records CSP violations in the page and every request the page or its workers make. */
-async function watchedContext(): Promise<{ context: BrowserContext; foreign: string[] }> {
+async function watchedContext(): Promise<{ context: BrowserContext; foreign: string[]; requests: string[] }> {
   const context = await browser!.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1, acceptDownloads: true });
   await context.addInitScript(installHelpers);
   await context.addInitScript(() => {
@@ -57,21 +57,29 @@ async function watchedContext(): Promise<{ context: BrowserContext; foreign: str
     (window as unknown as { __csp: string[] }).__csp = seen;
     document.addEventListener('securitypolicyviolation', (e) => seen.push(`${e.effectiveDirective} blocked ${e.blockedURI || '(inline)'} at ${e.sourceFile}:${e.lineNumber}`));
   });
-  const foreign: string[] = [];
+  const foreign: string[] = [], requests: string[] = [];
   const origin = new URL(url).origin;
   context.on('request', (r) => {
+    requests.push(r.url());
     const u = new URL(r.url());
     if (u.origin !== origin && u.protocol !== 'data:' && u.protocol !== 'blob:') foreign.push(r.url());
   });
-  return { context, foreign };
+  return { context, foreign, requests };
 }
 
 async function openWatched(pathAndHash = ''): Promise<Watched> {
-  const { context, foreign } = await watchedContext();
+  const { context, foreign, requests } = await watchedContext();
+  const workers: Watched['workers'] = [];
+  context.on('page', (page) => page.on('worker', (wk) => {
+    const seen = { url: wk.url(), closed: false };
+    workers.push(seen);
+    wk.on('close', () => (seen.closed = true));
+    wk.on('console', (m) => m.type() === 'error' && app.problems.push(`worker console.error: ${m.text()} (${seen.url})`));
+  }));
   const app = await openApp(browser!, url, { context, path: pathAndHash });
   const close = app.close;
   app.close = async () => { await close(); await context.close(); };
-  return { app, foreign, violations: () => app.page.evaluate(() => (window as unknown as { __csp: string[] }).__csp) };
+  return { app, foreign, requests, workers, violations: () => app.page.evaluate(() => (window as unknown as { __csp: string[] }).__csp) };
 }
 
 const download = async (page: Page, click: () => Promise<void>): Promise<Buffer> => {
@@ -140,6 +148,12 @@ describe('the app under its CSP', () => {
       await page.locator('#sweep-duration').fill('0.5');
       await page.getByTestId('sweep-run').click();
       await page.waitForFunction(() => (document.querySelector('[data-testid="sweep-status"]')!.textContent ?? '').startsWith('done'), null, { timeout: 60_000 });
+      // The pools' workers (the search's and the sweep's) ran under the policy too, and every one
+      // was closed with its pool.
+      const pooled = w.workers.filter((x) => /(eval|analysis)\.worker\.web/.test(x.url));
+      expect(pooled.filter((x) => /eval\.worker/.test(x.url)).length).toBeGreaterThanOrEqual(2);
+      expect(pooled.filter((x) => /analysis\.worker/.test(x.url)).length).toBeGreaterThanOrEqual(1);
+      await expect.poll(() => pooled.filter((x) => !x.closed).length, { timeout: 10_000 }).toBe(0);
       await page.locator('#an-tab-phase').click();
       await page.waitForFunction(() => /period|no period|failed/.test(document.querySelector('[data-testid="period-result"]')!.textContent ?? ''), null, { timeout: 60_000 });
 
@@ -163,6 +177,9 @@ describe('the app under its CSP', () => {
       expect(await w.violations()).toEqual([]);
       expect(w.app.problems).toEqual([]);
       expect(w.foreign).toEqual([]);
+      console.log(`under the CSP: ${w.requests.length} requests, all to ${new URL(url).origin}; ${w.workers.length} Web Workers started, `
+        + `the ${pooled.length} of the search and the sweep all closed; still running: `
+        + `${w.workers.filter((x) => !x.closed).map((x) => path.basename(x.url)).join(', ')}; 0 violations`);
 
       // The share link opens in a fresh page under the same policy.
       const other = await openWatched(new URL(href).hash);
