@@ -2,6 +2,7 @@
 // side panels (optimise, creature, files), wired together. Start-up order: a share link in the URL,
 // else the autosaved session, else the first shipped creature.
 import type { EvalJob, EvalResult } from '../search/evaluation.ts';
+import type { PoolOptions } from '../search/pool.ts';
 import { createWebPool } from '../search/web-pool.ts';
 import { byId } from './dom.ts';
 import { ErrorBox } from './errors.ts';
@@ -171,7 +172,7 @@ main().catch((e) => errors.show('start-up', e instanceof Error ? e.message : Str
 declare global {
   interface Window {
     windupTest?: {
-      evaluateInWorkers(job: EvalJob, points: number[][], workers?: number): Promise<EvalResult[]>;
+      evaluateInWorkers(job: EvalJob, points: number[][], workers?: number, options?: PoolOptions): Promise<EvalResult[]>;
       assessTrust(creature: CreatureFile, gait: GaitFile, options: TrustOptions): Promise<TrustReport>; // in the app's analysis workers
     };
     windupApp?: { doc(): Doc; store: Store; live: LiveView };
@@ -179,8 +180,8 @@ declare global {
 }
 window.windupTest = {
   assessTrust: (creature, gait, options) => verdicts.check(creature, gait, options),
-  async evaluateInWorkers(job, points, workers = 2) {
-    const pool = createWebPool(job, workers);
+  async evaluateInWorkers(job, points, workers = 2, options = {}) {
+    const pool = createWebPool(job, workers, options);
     try {
       return await pool.evaluate(points.map((p) => Float64Array.from(p)));
     } finally {
