@@ -55,6 +55,8 @@ export function poolSize(requested: number | undefined, cores: number, spare = 0
 }
 
 const seconds = (ms: number) => `${Number((ms / 1000).toPrecision(3))} s`;
+/** A delay setTimeout honours: above 2³¹ − 1 ms it would fire at once, NaN means 0. */
+const timerMs = (ms: number) => (Number.isFinite(ms) ? Math.min(Math.max(1, ms), 2 ** 31 - 1) : 2 ** 31 - 1);
 
 const MAX_START_FAILURES = 3;
 
@@ -90,13 +92,14 @@ export class TaskPool<J, T, R> {
   timeouts = 0;
   /** Workers made by this pool and not yet terminated or dead: 0 after close(). */
   live = 0;
+  /** Workers the pool keeps (the request, capped). */
   readonly workers: number;
 
   constructor(private readonly job: J, private readonly spawn: () => WorkerLike<J, T, R>, workers: number,
     private readonly failed: (reason: string, task: T) => R, options: PoolOptions = {}) {
     this.workers = Number.isFinite(workers) ? poolSize(workers, MAX_WORKERS) : 1; // the backends cap it at the cores
-    this.timeoutMs = options.timeoutMs ?? WORKER_TASK_TIMEOUT_MS;
-    this.startTimeoutMs = options.startTimeoutMs ?? WORKER_START_TIMEOUT_MS;
+    this.timeoutMs = timerMs(options.timeoutMs ?? WORKER_TASK_TIMEOUT_MS);
+    this.startTimeoutMs = timerMs(options.startTimeoutMs ?? WORKER_START_TIMEOUT_MS);
     for (let i = 0; i < this.workers; i++) this.slots.push(this.start());
   }
 
