@@ -58,3 +58,7 @@ export const MAX_UNDO_BYTES = 32 * 1024 * 1024;
 /** Autosave: sessions kept (the newest first), and bytes of one saved session. */
 export const MAX_SAVED_SESSIONS = 5;
 export const MAX_SESSION_BYTES = 4 * 1024 * 1024;
+
+/** Autosave: ms after the last change before the session is written (a drag is one write, not
+ *  one per frame); the page being hidden writes at once. */
+export const AUTOSAVE_DELAY_MS = 300;

@@ -1,6 +1,6 @@
 // The app: one store (creature + gait, undoable), the live view, the pose-graph editor and the
-// side panels (optimise, creature, files), wired together. Start-up order: a share link in the URL,
-// else the autosaved session, else the first shipped creature.
+// side panels (optimise, creature, files), wired together. Start-up: the autosaved session this tab
+// takes (else the first shipped creature), then a share link in the URL opened over it, undoably.
 import type { EvalJob, EvalResult } from '../search/evaluation.ts';
 import { createWebPool } from '../search/web-pool.ts';
 import { byId } from './dom.ts';
@@ -15,6 +15,9 @@ import { makeEditorVerdict } from './editor-verdict.ts';
 import { makeScorer } from './trial-score.ts';
 import { applyUi } from './ui-state.ts';
 import { initPanels, startupDoc } from './panels.ts';
+import { SessionManager } from './session-manager.ts';
+import { memoryStorage, type StorageLike } from './autosave.ts';
+import { defaultTransport } from './tab-peers.ts';
 import { Verdicts } from './verdicts.ts';
 import type { TrustOptions, TrustReport } from '../analysis/trust.ts';
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
@@ -88,7 +91,8 @@ function bindPlayback(store: Store): void {
 async function main(): Promise<void> {
   const entries: Entry[] = await loadManifest();
   for (const [i, entry] of entries.entries()) select.append(new Option(entryLabel(entry), String(i)));
-  const first = await startupDoc(entries, errors);
+  const sessions = new SessionManager(localStorageOrMemory(errors), sessionStorageOrNull(), defaultTransport());
+  const first = await startupDoc(entries, errors, sessions);
   const store = new Store(first.doc);
   // A creature that is not one of the shipped ones (a file, a link) shows as its own entry.
   const custom = new Option('', 'custom');
@@ -159,9 +163,30 @@ async function main(): Promise<void> {
   bindPlayback(store);
   const showTab = bindTabs(document.querySelector('.tabs')!);
   if (first.ui) applyUi(first.ui, showTab);
-  initPanels({ store, live, errors, entries, editor, verdicts }, first.settings);
+  initPanels({ store, live, errors, entries, editor, verdicts }, first, sessions);
   show(store.doc, true);
   window.windupApp = { doc: () => store.doc, store, live };
+}
+
+/** localStorage, or (storage blocked) a map for this page's life, with a note that nothing is kept. */
+function localStorageOrMemory(box: ErrorBox): StorageLike {
+  try {
+    const s = window.localStorage;
+    s.getItem('windup.probe');
+    return s;
+  } catch (e) {
+    box.show('autosave', `this browser refuses storage (${e instanceof Error ? e.message : String(e)}); work is not kept after this tab closes`);
+    return memoryStorage();
+  }
+}
+
+/** sessionStorage, or null where reading it throws (storage blocked). */
+function sessionStorageOrNull(): Storage | null {
+  try {
+    return window.sessionStorage;
+  } catch {
+    return null;
+  }
 }
 
 main().catch((e) => errors.show('start-up', e instanceof Error ? e.message : String(e)));

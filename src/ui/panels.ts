@@ -1,6 +1,6 @@
-// Start-up (share link, else autosave, else the first shipped creature) and the side panels.
+// Start-up (the saved session, else the first shipped creature; a share link opened over it) and the side panels.
 import { decodeShare } from '../formats/share-link.ts';
-import { loadSession, saveSession } from './autosave.ts';
+import { titleOf } from './autosave.ts';
 import { initAnalysisPanel } from './analysis-panel.ts';
 import { initCreaturePanel } from './creature-panel.ts';
 import type { ErrorBox } from './errors.ts';
@@ -11,6 +11,9 @@ import type { PoseEditor } from './pose-editor.ts';
 import { loadEntry, type Entry } from './shipped.ts';
 import type { Doc, Store } from './store.ts';
 import { onUiChange, readUi } from './ui-state.ts';
+import type { SessionManager, Started } from './session-manager.ts';
+import { docOf, initSessionsList, Notices, reportKept, restoreInto } from './sessions-ui.ts';
+import { AUTOSAVE_DELAY_MS } from '../limits.ts';
 import type { Verdicts } from './verdicts.ts';
 
 export interface AppContext {
@@ -24,50 +27,107 @@ export interface AppContext {
 
 export interface Startup {
   doc: Doc;
-  from: 'link' | 'autosave' | 'shipped';
-  settings?: Record<string, unknown>; // optimiser settings carried by a link or the autosave
+  from: 'autosave' | 'shipped';
+  settings?: Record<string, unknown>; // optimiser settings kept by the autosave
   ui?: Record<string, unknown>; // view settings kept by the autosave
+  /** A valid share link in the URL: opened over `doc` as one undoable step, into a new session. */
+  link?: { doc: Doc; settings?: Record<string, unknown> };
+  kept: Started['kept']; // saved entries kept aside, to report
 }
 
-export async function startupDoc(entries: Entry[], errors: ErrorBox): Promise<Startup> {
+/**
+ * Start-up: the saved session this tab takes (see SessionManager), else the first shipped
+ * creature; a share link in the URL is decoded here and opened over it by `openLink`, so that
+ * the saved session survives the link. A bad link is reported and taken off the URL; it changes
+ * nothing stored.
+ */
+export async function startupDoc(entries: Entry[], errors: ErrorBox, sessions: SessionManager): Promise<Startup> {
+  let link: Startup['link'];
   if (location.hash.length > 1) {
     const shared = await decodeShare(location.hash);
-    if (shared.ok) {
-      // The link has done its job; from now on the autosave holds the work.
-      history.replaceState(null, '', location.pathname + location.search);
-      return { doc: { creature: shared.value.creature, gait: shared.value.gait }, from: 'link', settings: shared.value.settings };
-    }
-    errors.show('share link (not opened; your previous work is kept)', shared.errors);
-    // Reported once: a reload or the next autosave must not meet the bad fragment again.
+    if (shared.ok) link = { doc: { creature: shared.value.creature, gait: shared.value.gait }, settings: shared.value.settings };
+    else errors.show('share link (not opened; your previous work is kept)', shared.errors);
+    // The link has done its job (or been reported): a reload must not meet it again.
     history.replaceState(null, '', location.pathname + location.search);
   }
-  const saved = loadSession(localStorage);
-  if (saved?.ok) return { doc: { creature: saved.value.state.creature, gait: saved.value.state.gait }, from: 'autosave', settings: saved.value.state.settings, ui: saved.value.ui };
-  if (saved && !saved.ok) errors.show('autosave (not restored)', saved.errors);
-  return { doc: await loadEntry(entries[0]), from: 'shipped' };
+  const started = await sessions.start();
+  const r = started.restored;
+  if (r) return { doc: docOf(r), from: 'autosave', settings: r.state.settings, ui: r.ui, link, kept: started.kept };
+  return { doc: await loadEntry(entries[0]), from: 'shipped', link, kept: started.kept };
 }
 
-/** Saves the session on every change; a failure to save is shown, never thrown. */
-function bindAutosave(ctx: AppContext, settings: OptimiseSettings): void {
+/** The session's title: "Luxo · hop (edited)", from the creature and the Gait menu's label. */
+function sessionTitle(doc: Doc): string {
+  const menu = document.getElementById('gait-select') as HTMLSelectElement | null;
+  const label = menu?.selectedOptions[0]?.textContent?.trim() || 'gait';
+  const prefix = doc.creature.name.toLowerCase() + '-';
+  const gait = (label.startsWith(prefix) ? label.slice(prefix.length) : label).replace(/ \(modified\)$/, ' (edited)');
+  return titleOf({ creature: doc.creature, gait: doc.gait }, gait);
+}
+
+/**
+ * Saves the session shortly after every change (coalesced, so that dragging a slider does not
+ * serialise the document per frame) and at once when the page is hidden. A failure is shown once,
+ * never thrown.
+ */
+function bindAutosave(ctx: AppContext, settings: OptimiseSettings, sessions: SessionManager, onSaved: () => void): () => void {
+  let timer: ReturnType<typeof setTimeout> | null = null;
+  let shown = '';
   const save = () => {
+    if (timer) clearTimeout(timer);
+    timer = null;
     const doc = ctx.store.doc;
-    const r = saveSession(localStorage, { creature: doc.creature, gait: doc.gait, settings: settings.get() }, readUi());
+    const r = sessions.save(sessionTitle(doc), { creature: doc.creature, gait: doc.gait, settings: settings.get() }, readUi());
     if (r.ok) {
-      ctx.errors.clear('autosave');
-      ctx.errors.clear('autosave (not restored)'); // the damaged entry has just been replaced
+      if (shown) ctx.errors.clear('autosave');
+      shown = '';
+      onSaved();
+    } else if (r.error !== shown) {
+      shown = r.error;
+      ctx.errors.show('autosave', r.error);
     }
-    else ctx.errors.show('autosave', r.error);
   };
-  ctx.store.subscribe(save);
-  settings.onChange(save);
-  onUiChange(save);
+  const later = () => {
+    if (timer) clearTimeout(timer);
+    timer = setTimeout(save, AUTOSAVE_DELAY_MS);
+  };
+  ctx.store.subscribe(later);
+  settings.onChange(later);
+  onUiChange(later);
+  const flush = () => { if (timer) save(); };
+  addEventListener('pagehide', () => { flush(); sessions.close(); });
+  document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') flush(); });
+  return save;
 }
 
-export function initPanels(ctx: AppContext, startSettings?: Record<string, unknown>): void {
+export function initPanels(ctx: AppContext, start: Startup, sessions: SessionManager): void {
   const settings = initOptimisePanel(document.getElementById('panel-optimise')!, ctx);
-  if (startSettings) settings.set(startSettings);
-  bindAutosave(ctx, settings);
+  if (start.settings) settings.set(start.settings);
   initCreaturePanel(document.getElementById('panel-creature')!, ctx);
-  initFilesPanel(document.getElementById('panel-files')!, ctx, settings);
+  const files = document.getElementById('panel-files')!;
+  initFilesPanel(files, ctx, settings);
   initAnalysisPanel(document.getElementById('panel-analysis')!, ctx);
+
+  // The autosave's notices sit under the error box (index.html is not ours to change).
+  const notices = new Notices();
+  document.getElementById('errors')!.after(notices.el);
+  const list = initSessionsList(files, sessions, (s) => {
+    restoreInto(ctx.store, s);
+    if (s.state.settings) settings.set(s.state.settings);
+  });
+  sessions.onListChange = () => list.render();
+  const tellOtherTab = () => notices.show('tabs', 'Another Windup tab is open; this tab saves as a separate session.');
+  sessions.onPeer = tellOtherTab;
+  if (sessions.peers.peers.size > 0) tellOtherTab();
+  reportKept(notices, sessions, start.kept);
+  addEventListener('storage', (e) => { if (e.key === null || e.key.startsWith('windup.session.')) list.render(); });
+
+  const saveNow = bindAutosave(ctx, settings, sessions, () => list.render());
+  if (start.link) {
+    // The link is a new session; the one restored stays as it was, and Undo goes back to it.
+    sessions.moveToNew();
+    ctx.store.replace(start.link.doc, 'open share link');
+    if (start.link.settings) settings.set(start.link.settings);
+    saveNow();
+  }
 }

@@ -2,7 +2,7 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { decodeShare, encodeShare } from '../../src/formats/share-link.ts';
 import type { CreatureFile, GaitFile } from '../../src/formats/types.ts';
-import { loadSession, saveSession, type StorageLike } from '../../src/ui/autosave.ts';
+import { memoryStorage, readEntry, saveSession, sessionKey } from '../../src/ui/autosave.ts';
 import { durationLimits, eventFromKey, eventKey, eventOptions, parseField, scaleDurations, setEvent } from '../../src/ui/editor-input.ts';
 import { scoreGait } from '../../src/ui/trial-score.ts';
 
@@ -58,10 +58,9 @@ describe('event transitions in the editor', () => {
     expect(JSON.stringify(back.value.gait)).toBe(JSON.stringify(g));
     expect(scoreGait(LUXO, back.value.gait).distance).toBe(scoreGait(LUXO, g).distance);
     expect(scoreGait(LUXO, g).distance).not.toBe(scoreGait(LUXO, { ...HOP, durations: g.durations }).distance);
-    const map = new Map<string, string>();
-    const storage: StorageLike = { getItem: (k) => map.get(k) ?? null, setItem: (k, v) => void map.set(k, v), removeItem: (k) => void map.delete(k) };
-    expect(saveSession(storage, { creature: LUXO, gait: g }, {}, new Date(0))).toEqual({ ok: true });
-    const loaded = loadSession(storage);
-    expect(loaded?.ok && loaded.value.state.gait).toEqual(g);
+    const storage = memoryStorage();
+    expect(saveSession(storage, 'a1', 'Luxo · events', { creature: LUXO, gait: g }, {}, new Date(0)).ok).toBe(true);
+    const loaded = readEntry(storage, sessionKey('a1'));
+    expect(loaded.ok && loaded.session.state.gait).toEqual(g);
   });
 });
