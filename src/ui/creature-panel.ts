@@ -5,7 +5,7 @@ import { parseCreatureText, serialiseCreature } from '../formats/index.ts';
 import type { CreatureFile } from '../formats/types.ts';
 import { h } from './dom.ts';
 import { fitGait } from './fit-gait.ts';
-import { docFromText } from './import-file.ts';
+import { docFromText, fileTooLarge, textTooLarge } from './import-file.ts';
 import type { AppContext } from './panels.ts';
 
 interface Param { label: string; unit: string; get(c: CreatureFile): number; set(c: CreatureFile, v: number): void }
@@ -45,8 +45,16 @@ export function initCreaturePanel(root: HTMLElement, ctx: AppContext): void {
   file.addEventListener('change', async () => {
     const f = file.files?.[0];
     if (!f) return;
-    const r = docFromText(await f.text(), store.doc);
     file.value = '';
+    // Refused from its size before it is read: a huge file must not fill the tab's memory.
+    const big = fileTooLarge(f.size);
+    if (big) { errors.show('import', [`${f.name} was not loaded; your work is unchanged:`, `  ${big}`]); return; }
+    let r: ReturnType<typeof docFromText>;
+    try {
+      r = docFromText(await f.text(), store.doc);
+    } catch (e) {
+      r = { ok: false, errors: [`cannot read the file (${e instanceof Error ? e.message : String(e)})`] };
+    }
     // One source for all imports: a good file clears the errors of an earlier bad one.
     if (!r.ok) { errors.show('import', [`${f.name} was not loaded; your work is unchanged:`, ...r.errors.map((e) => `  ${e}`)]); return; }
     errors.clear('import');
@@ -57,7 +65,8 @@ export function initCreaturePanel(root: HTMLElement, ctx: AppContext): void {
   let dirty = false;
   let timer: ReturnType<typeof setTimeout> | null = null;
   const validate = () => {
-    const r = parseCreatureText(text.value);
+    const big = textTooLarge(text.value);
+    const r: ReturnType<typeof parseCreatureText> = big ? { ok: false, errors: [big] } : parseCreatureText(text.value);
     if (r.ok) { errors.clear('creature JSON'); jsonState.value = dirty ? 'valid — not applied yet' : ''; }
     else { errors.show('creature JSON', r.errors); jsonState.value = `${r.errors.length} error${r.errors.length > 1 ? 's' : ''}`; }
     applyJson.disabled = !r.ok || !dirty;

@@ -4,12 +4,27 @@
 import { parseCreature, parseGait } from '../formats/index.ts';
 import { parseJsonText } from '../formats/issues.ts';
 import type { CreatureFile, GaitFile, Result } from '../formats/types.ts';
+import { MAX_FILE_BYTES } from '../limits.ts';
 import { fitGait } from './fit-gait.ts';
 import type { Doc } from './store.ts';
+
+const MB = (n: number) => `${(n / (1024 * 1024)).toFixed(1)} MB`;
+
+/** Refuses a file over MAX_FILE_BYTES from its size alone, before anything reads it. */
+export function fileTooLarge(size: number): string | null {
+  return size > MAX_FILE_BYTES ? `the file is ${MB(size)}, over the ${MB(MAX_FILE_BYTES)} limit of creature and gait files` : null;
+}
+
+/** The same limit for text pasted into the JSON editor (characters: each is at least one byte). */
+export function textTooLarge(text: string): string | null {
+  return text.length > MAX_FILE_BYTES ? `the text is ${MB(text.length)} characters, over the ${MB(MAX_FILE_BYTES)} limit of creature files` : null;
+}
 
 const isObject = (x: unknown): x is Record<string, unknown> => typeof x === 'object' && x !== null && !Array.isArray(x);
 
 export function docFromText(text: string, current: Doc): Result<Doc> {
+  const big = textTooLarge(text);
+  if (big) return { ok: false, errors: [big] };
   const json = parseJsonText(text);
   if (!json.ok) return json;
   const v = json.value;

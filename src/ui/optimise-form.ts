@@ -7,6 +7,7 @@ import type { CreatureFile, GaitFile } from '../formats/types.ts';
 import { DEFAULT_ENSEMBLE, MAX_MEMBERS, type Metric, type TrialSettings } from '../search/evaluation.ts';
 import type { Timing } from '../search/space.ts';
 import { defaultSettings, STRATEGIES, type Strategy, type SynthSettings } from '../search/synth.ts';
+import { MAX_WORKERS } from '../limits.ts';
 import { h } from './dom.ts';
 import { TRIAL_SECONDS } from './trial-score.ts';
 
@@ -56,7 +57,9 @@ export function makeFields(cores: number) {
       'Stop scoring a candidate once it cannot beat the incumbent; never changes which gaits are accepted by much, saves trials (CLI --no-race)'),
     require: choice('Require robust', 'opt-require', [['off', 'off'], ['on', 'best robust finalist']], 'off',
       'After the search, check the best distinct finalists in order and return the first robust one, or say none was (CLI --require robust)'),
-    workers: num('Workers', 'opt-workers', Math.max(1, cores - 1), 1, 32, 1, 'Web Workers for the search; the default leaves one core for the page'),
+    // Never more Web Workers than the machine has cores (nor MAX_WORKERS): a link cannot start hundreds.
+    workers: num('Workers', 'opt-workers', Math.max(1, Math.min(cores, MAX_WORKERS) - 1), 1, Math.max(1, Math.min(cores, MAX_WORKERS)), 1,
+      'Web Workers for the search (at most the cores of this machine); the default leaves one core for the page'),
     delta: num('Delta at start', 'opt-delta', 0.5, 0.01, 1, 0.05, 'Step of the delta rules at trial 0, as a fraction of each range'),
     t0: num('Anneal T₀', 'opt-t0', 0.05, 0, 10, 0.01, 'Initial temperature, in score units'),
     schedule: choice('Schedule', 'opt-schedule', [['linear', 'linear'], ['geometric', 'geometric']], 'linear'),
@@ -132,6 +135,11 @@ export function setFields(f: Fields, values: Record<string, unknown>): string[] 
     }
     const n = Number(text), { min, max } = field.input;
     if (text.trim() === '' || !Number.isFinite(n)) bad.push(`${field.label}: must be a number (got "${text.slice(0, 40)}")`);
+    else if (field.input.id === 'opt-workers' && n > Number(max)) {
+      // Workers never change results, so too many is clamped (with a note), not refused.
+      field.input.value = max;
+      bad.push(`${field.label}: ${n} is more than this machine allows; using ${max}`);
+    }
     else if ((min !== '' && n < Number(min)) || (max !== '' && n > Number(max))) bad.push(`${field.label}: must be in ${min}–${max} (got ${n})`);
     else field.input.value = text;
   }

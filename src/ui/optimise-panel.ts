@@ -372,7 +372,7 @@ export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseS
     get: () => Object.fromEntries(inputs.map((i) => [i.id.replace(/^opt-/, ''), i.value])),
     set(values) {
       const bad = setFields(f, values);
-      if (bad.length) ctx.errors.show('optimise settings', `settings from the link or session refused (defaults kept): ${bad.join('; ')}`);
+      if (bad.length) ctx.errors.show('optimise settings', `settings from the link or session held to the form's limits (others kept): ${bad.join('; ')}`);
     },
     onChange: (fn) => root.addEventListener('change', fn),
   };
