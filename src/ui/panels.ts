@@ -33,6 +33,7 @@ export interface Startup {
   /** A valid share link in the URL: opened over `doc` as one undoable step, into a new session. */
   link?: { doc: Doc; settings?: Record<string, unknown> };
   kept: Started['kept']; // saved entries kept aside, to report
+  title?: string; // the restored session's title
 }
 
 /**
@@ -52,14 +53,19 @@ export async function startupDoc(entries: Entry[], errors: ErrorBox, sessions: S
   }
   const started = await sessions.start();
   const r = started.restored;
-  if (r) return { doc: docOf(r), from: 'autosave', settings: r.state.settings, ui: r.ui, link, kept: started.kept };
+  if (r) return { doc: docOf(r), from: 'autosave', settings: r.state.settings, ui: r.ui, link, kept: started.kept, title: r.title };
   return { doc: await loadEntry(entries[0]), from: 'shipped', link, kept: started.kept };
 }
 
-/** The session's title: "Luxo · hop (edited)", from the creature and the Gait menu's label. */
-function sessionTitle(doc: Doc): string {
+/**
+ * The session's title: "Luxo · hop (edited)", from the creature and the Gait menu's label. Where
+ * the menu cannot name the gait (after a reload it only knows "other gait"), the previous title of
+ * the same creature stays.
+ */
+function sessionTitle(doc: Doc, previous: string | undefined): string {
   const menu = document.getElementById('gait-select') as HTMLSelectElement | null;
   const label = menu?.selectedOptions[0]?.textContent?.trim() || 'gait';
+  if (/^(other gait|shipped gaits…|\(none shipped\)|gait)$/.test(label) && previous?.startsWith(`${doc.creature.name} · `)) return previous;
   const prefix = doc.creature.name.toLowerCase() + '-';
   const gait = (label.startsWith(prefix) ? label.slice(prefix.length) : label).replace(/ \(modified\)$/, ' (edited)');
   return titleOf({ creature: doc.creature, gait: doc.gait }, gait);
@@ -70,14 +76,15 @@ function sessionTitle(doc: Doc): string {
  * serialise the document per frame) and at once when the page is hidden. A failure is shown once,
  * never thrown.
  */
-function bindAutosave(ctx: AppContext, settings: OptimiseSettings, sessions: SessionManager, onSaved: () => void): () => void {
+function bindAutosave(ctx: AppContext, settings: OptimiseSettings, sessions: SessionManager, title: string | undefined, onSaved: () => void): { save(): void; retitle(t: string): void } {
   let timer: ReturnType<typeof setTimeout> | null = null;
   let shown = '';
   const save = () => {
     if (timer) clearTimeout(timer);
     timer = null;
     const doc = ctx.store.doc;
-    const r = sessions.save(sessionTitle(doc), { creature: doc.creature, gait: doc.gait, settings: settings.get() }, readUi());
+    title = sessionTitle(doc, title);
+    const r = sessions.save(title, { creature: doc.creature, gait: doc.gait, settings: settings.get() }, readUi());
     if (r.ok) {
       if (shown) ctx.errors.clear('autosave');
       shown = '';
@@ -97,7 +104,7 @@ function bindAutosave(ctx: AppContext, settings: OptimiseSettings, sessions: Ses
   const flush = () => { if (timer) save(); };
   addEventListener('pagehide', () => { flush(); sessions.close(); });
   document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') flush(); });
-  return save;
+  return { save, retitle: (t) => (title = t) };
 }
 
 export function initPanels(ctx: AppContext, start: Startup, sessions: SessionManager): void {
@@ -112,6 +119,7 @@ export function initPanels(ctx: AppContext, start: Startup, sessions: SessionMan
   const notices = new Notices();
   document.getElementById('errors')!.after(notices.el);
   const list = initSessionsList(files, sessions, (s) => {
+    autosave.retitle(s.title);
     restoreInto(ctx.store, s);
     if (s.state.settings) settings.set(s.state.settings);
   });
@@ -122,12 +130,13 @@ export function initPanels(ctx: AppContext, start: Startup, sessions: SessionMan
   reportKept(notices, sessions, start.kept);
   addEventListener('storage', (e) => { if (e.key === null || e.key.startsWith('windup.session.')) list.render(); });
 
-  const saveNow = bindAutosave(ctx, settings, sessions, () => list.render());
+  const autosave = bindAutosave(ctx, settings, sessions, start.title, () => list.render());
   if (start.link) {
     // The link is a new session; the one restored stays as it was, and Undo goes back to it.
     sessions.moveToNew();
+    autosave.retitle(`${start.link.doc.creature.name} · from a share link`);
     ctx.store.replace(start.link.doc, 'open share link');
     if (start.link.settings) settings.set(start.link.settings);
-    saveNow();
+    autosave.save();
   }
 }

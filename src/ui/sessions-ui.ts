@@ -4,7 +4,7 @@
 import { download, h } from './dom.ts';
 import type { Doc, Store } from './store.ts';
 import type { SessionManager } from './session-manager.ts';
-import type { SavedSession } from './autosave.ts';
+import { LEGACY_KEY, type SavedSession } from './autosave.ts';
 
 /** One-line notices with their own buttons, each dismissable; one per source. */
 export class Notices {
@@ -66,7 +66,7 @@ export function initSessionsList(root: HTMLElement, sessions: SessionManager, re
   const render = () => {
     const items = sessions.list().map((l) => {
       const when = l.ok ? new Date(l.session.savedAt).toLocaleString() : l.savedAt && !Number.isNaN(Date.parse(l.savedAt)) ? new Date(l.savedAt).toLocaleString() : '';
-      const title = l.ok ? l.session.title : l.title ?? '(unreadable)';
+      const title = l.ok ? l.session.title : l.title ?? (l.key === LEGACY_KEY ? 'autosave of an earlier Windup' : '(unreadable)');
       const status = l.ok ? l.holder ?? '' : 'kept aside: ' + (l.errors[0] ?? '').replace(/^autosave: /, '');
       const buttons: HTMLButtonElement[] = [];
       if (l.ok && l.holder !== 'this tab') buttons.push(button('Restore', () => restore(l.session), { 'aria-label': `Restore ${title}` }));

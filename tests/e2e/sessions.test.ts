@@ -45,8 +45,8 @@ describe('autosave sessions in Chromium', () => {
         await setA2(b.page, -100);
         await setA2(a.page, -95);
         await setA2(b.page, -105);
-        const both = Object.values(await savedA2(a.page)).sort((x, y) => x - y);
-        expect(both).toEqual([-105, -95]);
+        // Tabs see each other's writes to localStorage a moment later (Chromium syncs them between processes).
+        for (const p of [a.page, b.page]) await expect.poll(async () => Object.values(await savedA2(p)).sort((x, y) => x - y)).toEqual([-105, -95]);
 
         await a.page.reload();
         await a.page.waitForFunction(() => !!window.windupApp);
@@ -210,4 +210,27 @@ describe('autosave sessions in Chromium', () => {
       await a.close();
     }
   }, 120_000);
+});
+
+describe('imports over the file limit in Chromium', () => {
+  it('a 9 MB file is refused from its size with the work kept, and nothing is saved', async () => {
+    const a = await openApp(env.browser(), env.url());
+    try {
+      const { page } = a;
+      await setA2(page, -90);
+      const work = await doc(page);
+      const before = await stored(page);
+      await page.getByRole('tab', { name: 'Creature' }).click();
+      await page.getByTestId('import-file').setInputFiles({ name: 'huge.json', mimeType: 'application/json', buffer: Buffer.alloc(9 * 1024 * 1024, 32) });
+      await page.waitForFunction(() => /huge\.json/.test(document.querySelector('[data-testid="errors"]')!.textContent ?? ''));
+      expect(await page.getByTestId('errors').textContent()).toContain('the file is 9.0 MB, over the 8.0 MB limit of creature and gait files');
+      expect(await doc(page)).toEqual(work);
+      await page.waitForTimeout(600);
+      const states = (x: Record<string, string>) => Object.values(x).map((v) => JSON.stringify(JSON.parse(v).state));
+      expect(states(await stored(page))).toEqual(states(before)); // only the open panel (ui) may have been saved
+      expect(a.problems).toEqual([]);
+    } finally {
+      await a.close();
+    }
+  }, 60_000);
 });

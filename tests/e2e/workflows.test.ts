@@ -353,12 +353,12 @@ describe('files, sharing and autosave', () => {
       await score(page);
       await page.screenshot({ path: SCREENSHOTS + 'app-cheetah.png' });
 
-      // A damaged autosave is reported, not restored, and the app starts with the first creature.
+      // A damaged autosave is reported and kept aside; the newest readable session is restored.
       await page.evaluate(() => localStorage.setItem('windup.session.v1', '{"version": 1, "state": {'));
       await page.reload();
-      await page.waitForFunction(() => /autosave/.test(document.querySelector('[data-testid="errors"]')?.textContent ?? '') && !!window.windupApp);
-      expect(await page.getByRole('alert').textContent()).toMatch(/damaged/);
-      expect((await doc(page)).creature.name).toBe('Luxo');
+      await page.waitForFunction(() => /could not be restored/.test(document.querySelector('[data-testid="session-notice"]')?.textContent ?? '') && !!window.windupApp);
+      expect(await page.getByTestId('session-notice').textContent()).toMatch(/damaged/);
+      expect(await doc(page)).toEqual(work);
       expect(app.problems).toEqual([]);
     } finally {
       await app.close();

@@ -4,7 +4,8 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import type { CreatureFile, GaitFile } from '../../src/formats/types.ts';
 import { gaitContent } from '../../src/ui/gait-menu.ts';
-import { docFromText } from '../../src/ui/import-file.ts';
+import { docFromText, fileTooLarge, textTooLarge } from '../../src/ui/import-file.ts';
+import { MAX_FILE_BYTES } from '../../src/limits.ts';
 
 const creature = JSON.parse(readFileSync('public/creatures/luxo.json', 'utf8')) as CreatureFile;
 const gait = JSON.parse(readFileSync('public/gaits/luxo-hop.json', 'utf8')) as GaitFile;
@@ -35,5 +36,18 @@ describe('gaitContent', () => {
     const edited = structuredClone(gait);
     edited.poses[0].A2 += 1;
     expect(gaitContent(edited)).not.toBe(gaitContent(gait));
+  });
+});
+
+describe('import limits', () => {
+  it('refuses a file over MAX_FILE_BYTES from its size, and text over it before parsing', () => {
+    expect(fileTooLarge(MAX_FILE_BYTES)).toBeNull();
+    expect(fileTooLarge(MAX_FILE_BYTES + 1)).toBe('the file is 8.0 MB, over the 8.0 MB limit of creature and gait files');
+    expect(fileTooLarge(50 * 1024 * 1024)).toMatch(/^the file is 50\.0 MB, over the 8\.0 MB limit/);
+    const big = ' '.repeat(MAX_FILE_BYTES + 1);
+    expect(textTooLarge(big)).toMatch(/over the 8\.0 MB limit of creature files$/);
+    const luxo = JSON.parse(readFileSync('public/creatures/luxo.json', 'utf8'));
+    const hop = JSON.parse(readFileSync('public/gaits/luxo-hop.json', 'utf8'));
+    expect(docFromText(big, { creature: luxo, gait: hop })).toEqual({ ok: false, errors: [textTooLarge(big)] });
   });
 });
