@@ -102,7 +102,8 @@ function bindAutosave(ctx: AppContext, settings: OptimiseSettings, sessions: Ses
   settings.onChange(later);
   onUiChange(later);
   const flush = () => { if (timer) save(); };
-  addEventListener('pagehide', () => { flush(); sessions.close(); });
+  addEventListener('pagehide', () => { flush(); sessions.peers.leave(); });
+  addEventListener('pageshow', (e) => { if (e.persisted) sessions.peers.rejoin(); });
   document.addEventListener('visibilitychange', () => { if (document.visibilityState === 'hidden') flush(); });
   return { save, retitle: (t) => (title = t) };
 }

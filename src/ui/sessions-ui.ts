@@ -63,7 +63,11 @@ export function initSessionsList(root: HTMLElement, sessions: SessionManager, re
     h('h3', { text: 'Sessions' }),
     h('p', { class: 'hint', text: 'Autosaved in this browser, newest first. Each tab saves its own session; restoring one is an undoable step.' }),
     list);
+  // Drawn only while it can be seen: a save redraws it, and reading every entry per save is waste.
+  let stale = false;
   const render = () => {
+    if (!root.isConnected || root.closest('[hidden]')) { stale = true; return; }
+    stale = false;
     const items = sessions.list().map((l) => {
       const when = l.ok ? new Date(l.session.savedAt).toLocaleString() : l.savedAt && !Number.isNaN(Date.parse(l.savedAt)) ? new Date(l.savedAt).toLocaleString() : '';
       const title = l.ok ? l.session.title : l.title ?? (l.key === LEGACY_KEY ? 'autosave of an earlier Windup' : '(unreadable)');
@@ -80,6 +84,8 @@ export function initSessionsList(root: HTMLElement, sessions: SessionManager, re
     list.replaceChildren(...(items.length ? items : [h('li', { class: 'hint', text: 'Nothing saved yet.' })]));
   };
   render();
+  // Shown again (its panel's `hidden` goes): draw what changed meanwhile.
+  new MutationObserver(() => { if (stale) render(); }).observe(root, { attributes: true, attributeFilter: ['hidden'] });
   return { render };
 }
 

@@ -75,6 +75,16 @@ export class TabPeers {
     this.send('moved');
   }
 
+  /** Leaving (the page is hidden for good, or put in the back-forward cache): the others forget this tab. */
+  leave(): void {
+    this.send('bye');
+  }
+
+  /** Back from the back-forward cache: say hello again. */
+  rejoin(): void {
+    this.send('hello');
+  }
+
   close(): void {
     this.send('bye');
     this.transport?.close();

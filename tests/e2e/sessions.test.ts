@@ -41,6 +41,7 @@ describe('autosave sessions in Chromium', () => {
       try {
         for (const p of [a.page, b.page])
           await p.getByTestId('session-notice').filter({ hasText: 'Another Windup tab is open; this tab saves as a separate session.' }).waitFor();
+        await b.page.screenshot({ path: SCREENSHOTS + 'sessions-other-tab.png', clip: { x: 0, y: 0, width: 1280, height: 160 } });
         expect((await doc(b.page)).gait.poses[0].A2).toBe(-90); // the second tab starts from a copy of the newest work
         await setA2(b.page, -100);
         await setA2(a.page, -95);
@@ -92,6 +93,12 @@ describe('autosave sessions in Chromium', () => {
         await page.getByRole('button', { name: /Undo/ }).click();
         expect((await doc(page)).gait.poses[0].A2).toBe(-120);
         await page.getByRole('button', { name: /Redo/ }).click();
+        expect((await doc(page)).gait.poses[0].A2).toBe(-90);
+        // Restoring the other session from the list is one undoable step too.
+        await page.getByRole('tab', { name: 'Files & sharing' }).click();
+        await page.getByTestId('sessions-list').getByRole('button', { name: /^Restore / }).click();
+        expect((await doc(page)).gait.poses[0].A2).toBe(-120);
+        await page.getByRole('button', { name: /Undo/ }).click();
         expect((await doc(page)).gait.poses[0].A2).toBe(-90);
         expect(b.problems).toEqual([]);
       } finally {
