@@ -4,7 +4,7 @@
 import { readFile } from 'node:fs/promises';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
-import { openApp, SCREENSHOTS } from './helpers.ts';
+import { installHelpers, openApp, SCREENSHOTS } from './helpers.ts';
 import { useServedApp } from './served-app.ts';
 
 const env = useServedApp();
@@ -69,6 +69,26 @@ describe('autosave sessions in Chromium', () => {
       }
     } finally {
       await a.close();
+    }
+  }, 120_000);
+
+  it('without BroadcastChannel, tabs find each other through storage events', async () => {
+    const context = await env.browser().newContext({ viewport: { width: 1280, height: 800 } });
+    await context.addInitScript(installHelpers);
+    await context.addInitScript(() => { delete (window as { BroadcastChannel?: unknown }).BroadcastChannel; });
+    try {
+      const a = await openApp(env.browser(), env.url(), { context });
+      expect(await a.page.evaluate(() => typeof BroadcastChannel)).toBe('undefined');
+      await setA2(a.page, -90);
+      const b = await openApp(env.browser(), env.url(), { context, clean: false });
+      for (const p of [a.page, b.page])
+        await p.getByTestId('session-notice').filter({ hasText: 'Another Windup tab is open' }).waitFor();
+      await setA2(b.page, -100);
+      await setA2(a.page, -95);
+      for (const p of [a.page, b.page]) await expect.poll(async () => Object.values(await savedA2(p)).sort((x, y) => x - y)).toEqual([-100, -95]);
+      expect([...a.problems, ...b.problems]).toEqual([]);
+    } finally {
+      await context.close();
     }
   }, 120_000);
 
@@ -240,4 +260,38 @@ describe('imports over the file limit in Chromium', () => {
       await a.close();
     }
   }, 60_000);
+});
+
+describe('a full storage in Chromium', () => {
+  it('is reported once, never thrown, and saving resumes when there is room again', async () => {
+    const a = await openApp(env.browser(), env.url());
+    try {
+      const { page } = a;
+      await setA2(page, -90);
+      const before = await stored(page);
+      // Fill the origin's quota to the last character.
+      const filled = await page.evaluate(() => {
+        let total = 0;
+        for (let i = 0, n = 16 * 1024 * 1024; n >= 1; ) {
+          try { localStorage.setItem(`filler${i}`, 'x'.repeat(n)); total += n; i++; } catch { n = Math.floor(n / 2); }
+        }
+        return total;
+      });
+      console.log(`localStorage took a filler of ${filled} characters`);
+      // A larger document (a long description) no longer fits.
+      await page.evaluate(() => window.windupApp!.store.edit('long description', (d) => (d.creature.description = 'y'.repeat(200_000))));
+      await page.waitForFunction(() => /autosave:\s+storage is full/.test(document.querySelector('[data-testid="errors"]')!.textContent ?? ''));
+      await page.locator('#joint-A2').fill('-95');
+      await page.waitForTimeout(600);
+      const errors = (await page.getByTestId('errors').textContent())!;
+      expect(errors.match(/storage is full/g)).toHaveLength(1);
+      expect(await stored(page)).toEqual(before); // the last good save is still there
+      await page.evaluate(() => { for (const k of Object.keys(localStorage)) if (k.startsWith('filler')) localStorage.removeItem(k); });
+      await setA2(page, -100);
+      await page.waitForFunction(() => !/autosave/.test(document.querySelector('[data-testid="errors"]')!.textContent ?? ''));
+      expect(a.problems).toEqual([]);
+    } finally {
+      await a.close();
+    }
+  }, 120_000);
 });
