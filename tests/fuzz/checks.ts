@@ -17,6 +17,7 @@ export type Kind =
   | 'depth-limit' // accepted: JSON nested deeper than MAX_JSON_DEPTH
   | 'non-finite-success' // a trial with failed: false and a NaN or infinite number
   | 'round-trip' // serialise(parse(text)) does not parse back to the same value
+  | 'names-not-data' // renaming a joint or link everywhere changed a trial's numbers
   | 'storage-changed' // loading a session changed what is stored
   | 'cli-exit' // exit code other than 0 and 2 (1: a bug, null: killed / hung)
   | 'cli-output' // stdout not one JSON line, a stack trace, or a joint missing from `work`

@@ -43,7 +43,7 @@ export type Op =
   | { kind: 'nest'; sel: number; depth: number; shape: 'array' | 'object' }
   | { kind: 'long'; sel: number; length: number }
   | { kind: 'repeat'; sel: number; times: number }
-  | { kind: 'name'; what: 'joint' | 'link'; sel: number; name: string };
+  | { kind: 'name'; what: 'joint' | 'link'; sel: number; name: string; keepInitial: boolean };
 
 export type TextOp =
   | { kind: 'truncate'; at: number }
@@ -64,8 +64,12 @@ export const opArb: fc.Arbitrary<Op> = fc.oneof(
   { weight: 1, arbitrary: fc.record({ kind: fc.constant('nest' as const), sel, depth: fc.constantFrom(10, 100, 1000, 5000), shape: fc.constantFrom('array' as const, 'object' as const) }) },
   { weight: 1, arbitrary: fc.record({ kind: fc.constant('long' as const), sel, length: fc.constantFrom(201, 20_001, 100_001, 1_000_000) }) },
   { weight: 1, arbitrary: fc.record({ kind: fc.constant('repeat' as const), sel, times: fc.constantFrom(2, 21, 300, 3000) }) },
-  { weight: 2, arbitrary: fc.record({ kind: fc.constant('name' as const), what: fc.constantFrom('joint' as const, 'link' as const), sel, name }) },
+  { weight: 2, arbitrary: fc.record({ kind: fc.constant('name' as const), what: fc.constantFrom('joint' as const, 'link' as const), sel, name, keepInitial: fc.boolean() }) },
 );
+
+/** A rename alone: a joint or link renamed everywhere (keepInitial false: the joint's initial
+ *  angle is dropped, which the format allows: "joints not named start at 0"). */
+export const renameArb = fc.record({ kind: fc.constant('name' as const), what: fc.constantFrom('joint' as const, 'link' as const), sel, name, keepInitial: fc.boolean() });
 
 const at = fc.nat({ max: 9999 }); // per ten thousand of the text's length
 const ch = fc.oneof(fc.constantFrom('"', '{', '}', '[', ']', ',', ':', '\\', '0', '-', 'e', ' ', '\u0000', '\u001b', '\ud800', 'é', '\n'), fc.string({ minLength: 1, maxLength: 1 }));
@@ -187,18 +191,21 @@ export function applyOp(tree: Obj, op: Op, creature: Obj, gait: Obj): void {
       return;
     }
     case 'name':
-      return op.what === 'joint' ? renameJoint(creature, gait, op.sel, op.name) : renameLink(creature, gait, op.sel, op.name);
+      return op.what === 'joint' ? renameJoint(creature, gait, op.sel, op.name, op.keepInitial) : renameLink(creature, gait, op.sel, op.name);
   }
 }
 
 /** A joint renamed in the creature, its initial angle and every pose of the gait. */
-function renameJoint(c: Obj, g: Obj, s: number, to: string): void {
+function renameJoint(c: Obj, g: Obj, s: number, to: string, keepInitial: boolean): void {
   const joint = pick(Array.isArray(c.joints) ? c.joints.filter(isObj) : [], s);
   if (!joint || typeof joint.name !== 'string') return;
   const from = joint.name;
   setOwn(joint, 'name', to);
   const initial = c.initial;
-  if (isObj(initial) && isObj(initial.jointDeg) && Object.hasOwn(initial.jointDeg, from)) renameKey(initial.jointDeg, from, to);
+  if (isObj(initial) && isObj(initial.jointDeg) && Object.hasOwn(initial.jointDeg, from)) {
+    if (keepInitial) renameKey(initial.jointDeg, from, to);
+    else delete initial.jointDeg[from];
+  }
   if (Array.isArray(g.poses)) for (const pose of g.poses) if (isObj(pose) && Object.hasOwn(pose, from)) renameKey(pose, from, to);
 }
 
