@@ -20,6 +20,7 @@ export type Kind =
   | 'names-not-data' // renaming a joint or link everywhere changed a trial's numbers
   | 'storage-changed' // loading a session changed what is stored
   | 'cli-exit' // exit code other than 0 and 2 (1: a bug, null: killed / hung)
+  | 'cli-hang' // a run that would hang or exhaust memory today (tiny dt, /dev/zero): not spawned while known
   | 'cli-output' // stdout not one JSON line, a stack trace, or a joint missing from `work`
   | 'control-chars'; // raw control characters on stderr
 

@@ -8,7 +8,7 @@ import type { Figures, Kind, Violation } from './checks.ts';
 export const KNOWN_KINDS: readonly Kind[] = [];
 
 const ALL: readonly Kind[] = ['throw', 'stack-overflow', 'error-format', 'too-many-problems', 'timing-limit', 'size-limit', 'depth-limit',
-  'non-finite-success', 'round-trip', 'names-not-data', 'storage-changed', 'cli-exit', 'cli-output', 'control-chars'];
+  'non-finite-success', 'round-trip', 'names-not-data', 'storage-changed', 'cli-exit', 'cli-hang', 'cli-output', 'control-chars'];
 
 /** FUZZ_STRICT=1: nothing is tolerated. FUZZ_KNOWN=all or a comma list: exactly those (to survey
  *  every finding in one run, or to shrink one kind at a time). */
