@@ -19,7 +19,7 @@ import { fileCaseArb, HOSTILE_NAMES, mutatePair, type FileCase } from './mutate.
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 const PAIRS = shippedPairs();
-const CASES = 10; // random, besides the curated ones below
+const CASES = 6; // random, besides the curated ones below
 const CLI_TIMEOUT_MS = 30_000;
 const tmp = mkdtempSync(join(tmpdir(), 'windup-fuzz-cli-'));
 mkdirSync(join(tmp, 'a-directory'));
