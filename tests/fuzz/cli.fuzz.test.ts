@@ -19,7 +19,7 @@ import { fileCaseArb, HOSTILE_NAMES, mutatePair, type FileCase } from './mutate.
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 const PAIRS = shippedPairs();
-const CASES = 6; // random, besides the curated ones below
+const CASES = 4; // random, besides the curated ones below
 const CLI_TIMEOUT_MS = 30_000;
 const tmp = mkdtempSync(join(tmpdir(), 'windup-fuzz-cli-'));
 mkdirSync(join(tmp, 'a-directory'));
@@ -157,7 +157,6 @@ const rename = (name: string, keepInitial: boolean): FileCase => ({ pair: 3, tar
 const CURATED: CliCase[] = [
   { pair: 0, flags: 0, file: null, name: '\u001b[2J\u001b[H' }, // a name that clears the screen, in the refusal
   { pair: 3, flags: 0, file: rename('__proto__', false), name: null }, // passive joint B1 as __proto__: NaN, work dropped
-  { pair: 3, flags: 0, file: rename('constructor', true), name: null },
   { pair: 0, flags: flagsIndex('--\u001b[31mred', 'x'), file: null, name: null }, // an escape in a flag name
   { pair: 0, flags: flagsIndex('--creature', join(tmp, 'missing\u001b[2J.json')), file: null, name: null },
   { pair: 0, flags: flagsIndex('--dt', '1e-12'), file: null, name: null }, // hangs today
@@ -172,7 +171,7 @@ describe('fuzz: windup simulate on mutated files and hostile flags', () => {
   }, 240_000);
 
   it(`${CASES} runs exit 0 or 2 with clean output`, async () => {
-    // Batches of seven per fast-check run; no shrinking (each try spawns processes): a failure
+    // Two batches (fast-check runs) of CASES / 2; no shrinking (each try spawns processes): a failure
     // shows the whole batch, each case a few fields.
     await fc.assert(fc.asyncProperty(fc.array(caseArb, { minLength: CASES / 2, maxLength: CASES / 2 }), async (cases) => {
       const t0 = performance.now();

@@ -19,7 +19,7 @@ import { mutatePair, type FileCase, type Op } from './mutate.ts';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 const PAIRS = shippedPairs(); // 0 luxo + luxo-hop, 1 luxo + luxo-synth, 3 cheetah + cheetah-bound
-const HANG_MS = 8_000;
+const HANG_MS = 6_000;
 const tmp = mkdtempSync(join(tmpdir(), 'windup-fuzz-known-'));
 afterAll(() => rmSync(tmp, { recursive: true, force: true }));
 
