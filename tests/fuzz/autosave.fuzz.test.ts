@@ -75,6 +75,17 @@ describe('fuzz: stored sessions', () => {
     expect(sessionCase(savedText(0), true)).toEqual([]);
   });
 
+  it('the storage check can fail: it sees a session written over, and one moved aside', () => {
+    const before = new Map([[AUTOSAVE_KEY, savedText(0)]]);
+    const after = new Map(before);
+    saveSession(new MapStorage(after), { creature: PAIRS[1].creature as unknown as CreatureFile, gait: PAIRS[1].gait as unknown as GaitFile }, undefined, NOW);
+    expect(unchanged(before, after)).toBe(false);
+    expect(nothingLost(before, after)).toBe(false);
+    const aside = new Map([['windup.session.damaged', before.get(AUTOSAVE_KEY)!]]);
+    expect(unchanged(before, aside)).toBe(false);
+    expect(nothingLost(before, aside)).toBe(true);
+  });
+
   it(`${RUNS.random} random stored strings`, () => {
     run(fc.oneof(fc.string({ maxLength: 300 }), fc.json({ maxDepth: 4 }), fc.constantFrom('null', '[]', '{}', '""', '1e400', '{"version":2}', '{"version":1e400}')), RUNS.random);
   });
