@@ -10,6 +10,7 @@ import type { Model } from '../sim/model.ts';
 import { copyState, createState } from '../sim/state.ts';
 import { step } from '../sim/step.ts';
 import { log } from '../sim/fmath.ts'; // portable: the app and the CLI agree to the bit
+import { MAX_TRIAL_STEPS } from '../limits.ts';
 
 export interface LyapunovResult {
   perSecond: number; // 1/s
@@ -23,14 +24,16 @@ export function largestLyapunov(m: Model, ctrl: Controller, cycles: number, tran
   let period = 0;
   for (let k = 0; k < ctrl.nState; k++) period += ctrl.durations[k];
   const a = createState(m), b = createState(m);
-  const runCycle = (...ss: (typeof a)[]) => {
-    for (;;) {
+  // false when the cycle did not end within MAX_TRIAL_STEPS steps (bounded whatever the gait).
+  const runCycle = (...ss: (typeof a)[]): boolean => {
+    for (let n = 0; n < MAX_TRIAL_STEPS; n++) {
       const before = ss[0].ctrlCycles;
       for (const s of ss) step(m, s, ctrl, dt);
-      if (ss[0].ctrlCycles !== before) return;
+      if (ss[0].ctrlCycles !== before) return true;
     }
+    return false;
   };
-  for (let k = 0; k < transient; k++) runCycle(a);
+  for (let k = 0; k < transient; k++) if (!runCycle(a)) return { perSecond: NaN, perCycle: NaN, cycles: 0 };
   copyState(a, b);
   b.q[1] += d0; // nudge the root's height
   // Elapsed time is measured, not assumed: a cycle of an event-driven gait (states that end on a
@@ -38,7 +41,7 @@ export function largestLyapunov(m: Model, ctrl: Controller, cycles: number, tran
   let sum = 0, counted = 0, elapsed = 0;
   for (let k = 0; k < cycles; k++) {
     const t0 = a.t;
-    runCycle(a, b);
+    if (!runCycle(a, b)) break;
     let d2 = 0;
     for (let i = 1; i < m.nDof; i++) d2 += (b.q[i] - a.q[i]) ** 2;
     for (let i = 0; i < m.nDof; i++) d2 += ((b.qd[i] - a.qd[i]) * period) ** 2;

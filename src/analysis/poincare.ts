@@ -7,6 +7,7 @@ import { updateKinematics } from '../sim/kinematics.ts';
 import type { Model } from '../sim/model.ts';
 import { createState, type State } from '../sim/state.ts';
 import { step } from '../sim/step.ts';
+import { MAX_TRIAL_STEPS } from '../limits.ts';
 import type { Reader } from './variables.ts';
 
 export interface Section {
@@ -38,7 +39,7 @@ export function poincareSection(m: Model, ctrl: Controller, cycles: number, read
     out.times.push(s.t);
   };
   record();
-  let k = 0;
+  let k = 0, cycleStart = 0;
   while (out.states.length <= cycles) {
     const before = s.ctrlCycles;
     step(m, s, ctrl, dt);
@@ -47,7 +48,14 @@ export function poincareSection(m: Model, ctrl: Controller, cycles: number, read
       out.reason = `non-finite state at t = ${s.t.toFixed(3)} s`;
       break;
     }
-    if (s.ctrlCycles !== before) record();
+    if (s.ctrlCycles !== before) { record(); cycleStart = k; }
+    // Bounded whatever the gait: a cycle that never ends (an event that never fires under
+    // unvalidated input, a zero step) fails instead of spinning.
+    else if (k - cycleStart >= MAX_TRIAL_STEPS) {
+      out.failed = true;
+      out.reason = `no control cycle completed within ${MAX_TRIAL_STEPS} steps (t = ${s.t.toFixed(3)} s)`;
+      break;
+    }
   }
   return out;
 }

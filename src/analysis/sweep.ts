@@ -89,7 +89,7 @@ function trialOutcome(m: Model, files: Files, shareOf: string[], o: SweepOptions
     duration: o.duration ?? 4, dt: o.dt, fallGuard: o.fallGuard ?? false, maxRootTurnDeg: o.maxRootTurnDeg ?? 90,
     onStart: member === null ? undefined : (s) => perturbStart(m, s, { jointDeg: 0.5, rootVelocity: 0.01, seed: o.memberSeed ?? 1 }, member),
   });
-  const work: Record<string, number> = {};
+  const work: Record<string, number> = Object.create(null); // names are data: "__proto__" is a key like any other
   let total = 0, part = 0;
   for (const j of files.creature.joints) {
     const w = r.work[m.jointBody.get(j.name)!];

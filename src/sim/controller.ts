@@ -4,6 +4,7 @@
 // unless a state ends on a contact event (paper §6's sensor-driven transitions): then a touchdown
 // or lift-off of a named contact ends it, or its duration as a timeout, whichever comes first.
 import type { GaitFile, TransitionEvent } from '../formats/types.ts';
+import { MAX_STATES_PER_STEP } from '../limits.ts';
 import type { Model } from './model.ts';
 import type { State } from './state.ts';
 
@@ -82,7 +83,14 @@ export function compileGait(model: Model, gait: GaitFile): Controller {
   const nState = gait.poses.length;
   const deg = new Float64Array(nState * model.nAct);
   for (let k = 0; k < nState; k++) {
-    for (let i = 0; i < model.nAct; i++) deg[k * model.nAct + i] = gait.poses[k][model.actNames[i]];
+    const pose = gait.poses[k];
+    for (let i = 0; i < model.nAct; i++) {
+      // Own keys only: a joint named "constructor" must not read Object.prototype.constructor.
+      const name = model.actNames[i];
+      const v = Object.hasOwn(pose, name) ? pose[name] : undefined;
+      if (typeof v !== 'number' || !Number.isFinite(v)) throw new Error(`compileGait: poses[${k}] has no angle for joint "${name}"`);
+      deg[k * model.nAct + i] = v;
+    }
   }
   return controllerFromDegrees(model, deg, gait.durations, gait.interpolation === 'linear', gait.events);
 }
@@ -116,8 +124,15 @@ export function advanceController(s: State, ctrl: Controller, dt: number): void 
   let t = s.ctrlTime + dt;
   let k = s.ctrlIndex;
   // A tolerance of a millionth of a step keeps durations that are whole multiples of dt exact
-  // despite rounding in the running sum.
+  // despite rounding in the running sum. Bounded: durations of 0, negative or far below dt (never
+  // in a validated gait) would otherwise spin here for ever; the trial sees ctrlOverrun and fails.
+  let entered = 0;
   while (t >= ctrl.durations[k] - dt * 1e-6) {
+    if (++entered > MAX_STATES_PER_STEP) {
+      s.ctrlOverrun++;
+      t = 0;
+      break;
+    }
     t -= ctrl.durations[k];
     if (++k === ctrl.nState) {
       k = 0;

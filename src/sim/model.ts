@@ -169,8 +169,10 @@ export function compile(c: CreatureFile): Model {
   q0[0] = c.initial.rootPosition[0];
   q0[1] = c.initial.rootPosition[1];
   q0[2] = c.initial.rootAngleDeg * DEG;
+  // Names are data: a joint called "constructor" or "__proto__" must not find Object.prototype's.
+  const jointDeg = c.initial.jointDeg;
   for (let b = 1; b < n; b++) {
-    const given = c.initial.jointDeg?.[jointNames[b]];
+    const given = jointDeg !== undefined && Object.hasOwn(jointDeg, jointNames[b]) ? jointDeg[jointNames[b]] : undefined;
     q0[2 + b] = given !== undefined ? given * DEG : m.jointType[b] === JOINT_PASSIVE ? m.rest[b] : 0;
   }
   qd0[0] = c.initial.rootVelocity?.[0] ?? 0;

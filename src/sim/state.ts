@@ -15,6 +15,7 @@ export interface State {
   ctrlIndex: number; // current pose-graph state
   ctrlTime: number; // s since the state was entered
   ctrlCycles: number; // completed trips round the ring (the index wrapped to 0): what a Poincaré section counts
+  ctrlOverrun: number; // steps in which the controller hit MAX_STATES_PER_STEP (an invalid gait: the trial fails)
   // Event transitions: the contacts as the controller last saw them, and the step count then. An
   // edge counts only against the previous step's copy (steps − 1), so a reset, a start in contact
   // or a controller swapped in mid-run never reads as a touchdown.
@@ -70,7 +71,7 @@ export function createState(model: Model): State {
   const f = (k: number) => new Float64Array(k);
   const s: State = {
     t: 0, steps: 0, q: f(model.nDof), qd: f(model.nDof), qdd: f(model.nDof),
-    ctrlIndex: 0, ctrlTime: 0, ctrlCycles: 0, contactPrev: new Uint8Array(model.nContact), contactPrevStep: -1, target: f(n), torque: f(n),
+    ctrlIndex: 0, ctrlTime: 0, ctrlCycles: 0, ctrlOverrun: 0, contactPrev: new Uint8Array(model.nContact), contactPrevStep: -1, target: f(n), torque: f(n),
     contactOn: new Uint8Array(model.nContact), contactAnchor: f(model.nContact),
     contactFx: f(model.nContact), contactFy: f(model.nContact),
     contactRx: f(model.nContact), contactRy: f(model.nContact),
@@ -94,6 +95,7 @@ export function resetState(model: Model, s: State): void {
   s.ctrlIndex = 0;
   s.ctrlTime = 0;
   s.ctrlCycles = 0;
+  s.ctrlOverrun = 0;
   s.contactPrev.fill(0);
   s.contactPrevStep = -1;
   // Without a controller the actuators hold the initial pose (clamped to their ranges).
@@ -125,6 +127,7 @@ export function copyState(from: State, to: State): void {
   to.ctrlIndex = from.ctrlIndex;
   to.ctrlTime = from.ctrlTime;
   to.ctrlCycles = from.ctrlCycles;
+  to.ctrlOverrun = from.ctrlOverrun;
   to.contactPrev.set(from.contactPrev);
   to.contactPrevStep = from.contactPrevStep;
   to.target.set(from.target);

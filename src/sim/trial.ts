@@ -1,6 +1,9 @@
 // A trial (paper §3): the creature starts at rest in its initial pose, the gait drives it for
 // `duration` seconds, and the run is scored. A simulation that blows up ends early with
-// `failed: true` and a reason; it never throws into a search.
+// `failed: true` and a reason; it never throws into a search. Nor does a trial it cannot run (a
+// time step below MIN_DT, more than MAX_TRIAL_STEPS steps, a duration that is not a positive
+// number): it fails at once, with the reason, whatever the caller skipped validating.
+import { MAX_STATES_PER_STEP, MAX_TRIAL_STEPS, MIN_DT } from '../limits.ts';
 import type { Controller } from './controller.ts';
 import { updateKinematics } from './kinematics.ts';
 import { centreOfMass, kineticEnergy } from './metrics.ts';
@@ -49,6 +52,8 @@ const ENERGY_EVERY = 256;
 export function runTrial(model: Model, ctrl: Controller | null, options: TrialOptions = {}): TrialResult {
   const duration = options.duration ?? 4;
   const dt = options.dt ?? model.dt;
+  const refused = refusal(duration, dt, ctrl);
+  if (refused) return { distance: 0, effort: 0, work: new Array<number>(model.nBody).fill(0), steps: 0, failed: true, fell: false, reason: refused };
   const every = Math.max(1, Math.floor(options.traceEvery ?? 10));
   const maxE = (options.maxSpecificEnergy ?? 200) * model.totalMass;
   const onSample = options.onSample;
@@ -106,16 +111,42 @@ export function runTrial(model: Model, ctrl: Controller | null, options: TrialOp
     if (onSample) onSample(s);
     centreOfMass(model, s, com);
     lastX = com[0];
+    // A sum that overflowed while the state stayed finite (an absurd gain): not a result. The
+    // accumulators only grow, so checking them once at the end is enough.
+    reason = checkTotals(model, s, lastX - x0);
   }
   const work = Array.from(s.work);
   return { distance: lastX - x0, effort: s.effort, work, steps: s.steps, failed: reason !== null, fell, reason };
 }
 
-/** null when every coordinate and rate is finite, else why not. */
+/** Why a trial cannot be run at all, or null. Every check is one a validated file passes. */
+function refusal(duration: number, dt: number, ctrl: Controller | null): string | null {
+  if (!(dt >= MIN_DT) || !Number.isFinite(dt)) return `cannot run: time step ${dt} s (the smallest is ${MIN_DT} s)`;
+  if (!(duration >= 0) || !Number.isFinite(duration)) return `cannot run: duration ${duration} s`;
+  const nSteps = Math.round(duration / dt);
+  if (nSteps > MAX_TRIAL_STEPS) return `cannot run: ${duration} s at a step of ${dt} s is ${nSteps} steps (at most ${MAX_TRIAL_STEPS})`;
+  if (ctrl) {
+    for (let k = 0; k < ctrl.nState; k++) {
+      const d = ctrl.durations[k];
+      if (!(d > 0) || !Number.isFinite(d)) return `cannot run: state ${k} has duration ${d} s`;
+    }
+  }
+  return null;
+}
+
+/** null when every coordinate and rate is finite and the controller kept up, else why not. */
 function checkFinite(m: Model, s: State): string | null {
   let sum = 0;
   for (let i = 0; i < m.nDof; i++) sum += s.q[i] + s.qd[i];
-  return Number.isFinite(sum) ? null : `non-finite state at t = ${s.t.toFixed(4)} s`;
+  if (!Number.isFinite(sum)) return `non-finite state at t = ${s.t.toFixed(4)} s`;
+  return s.ctrlOverrun === 0 ? null : `controller: states far shorter than the time step (over ${MAX_STATES_PER_STEP} in one step) at t = ${s.t.toFixed(4)} s`;
+}
+
+/** null when the distance, effort and every joint's work are finite numbers, else why not. */
+function checkTotals(m: Model, s: State, distance: number): string | null {
+  let sum = s.effort + distance;
+  for (let b = 0; b < m.nBody; b++) sum += s.work[b];
+  return Number.isFinite(sum) ? null : `overflow: the effort, a joint's work or the distance is not a finite number (effort ${s.effort})`;
 }
 
 /** null when the energy and height are sane, else why not. */
