@@ -35,6 +35,9 @@ export const MAX_STRING_LENGTH = 100_000;
  *  A file is read up to this many bytes and refused beyond, never read whole first. */
 export const MAX_FILE_BYTES = 8 * 1024 * 1024;
 
+/** A share link's payload after decompression, bytes (a decompression bomb is refused at this). */
+export const MAX_SHARE_BYTES = 2 * 1024 * 1024;
+
 /** JSON nesting depth (objects and arrays); a shipped gait with its provenance is under 10 deep. */
 export const MAX_JSON_DEPTH = 64;
 

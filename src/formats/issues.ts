@@ -1,60 +1,144 @@
 // Errors as (path, message) pairs until the end, so that an embedded file's errors can be
-// re-rooted (`creatureFile.links[0].mass`) before they are turned into strings.
+// re-rooted (`creatureFile.links[0].mass`) before they are turned into strings. A file may have
+// any number of problems (a 5 MB file can have 125,000): they are gathered with loops, never
+// `push(...all)` (which overflows the stack), and at most MAX_PROBLEMS_SHOWN are printed, root
+// causes before the problems that follow from them.
 import type { z } from 'zod';
+import { MAX_JSON_DEPTH, MAX_NAME_LENGTH, MAX_PROBLEMS_SHOWN } from '../limits.ts';
+import { closest } from './suggest.ts';
+import { jsonTextDepth } from './depth.ts';
 import type { Result } from './types.ts';
 
 export type Path = readonly (string | number)[];
 export interface Issue {
   path: Path;
   message: string;
+  /** Follows from another problem of the file (a required key beside a misspelt one): listed
+   *  after every problem that does not. */
+  followOn?: boolean;
+  /** `did you mean "A1"?`: worked out only for the problems shown (it compares names). */
+  hint?: () => string | undefined;
 }
+
+/** `"name"`, cut short when it is longer than any valid name (such a name is an error itself). */
+export const quote = (s: string): string => `"${s.length > MAX_NAME_LENGTH ? `${s.slice(0, MAX_NAME_LENGTH)}…` : s}"`;
 
 /** `links[2].contacts[0][1]`, `initial.jointDeg.A1`; the whole file is `(file)`. */
 export function formatPath(path: Path): string {
   let s = '';
-  for (const k of path) s += typeof k === 'number' ? `[${k}]` : (s ? '.' : '') + k;
+  for (const k of path) {
+    const key = typeof k === 'string' && k.length > MAX_NAME_LENGTH ? `${k.slice(0, MAX_NAME_LENGTH)}…` : k;
+    s += typeof key === 'number' ? `[${key}]` : (s ? '.' : '') + key;
+  }
   return s || '(file)';
 }
 
-/** zod reports all unknown keys of an object in one issue; we give each its own line. */
-export function fromZod(error: z.ZodError): Issue[] {
+/** Appends `from` to `to` one by one: `to.push(...from)` overflows the stack at ~125,000. */
+export function append<T>(to: T[], from: readonly T[]): T[] {
+  for (let i = 0; i < from.length; i++) to.push(from[i]);
+  return to;
+}
+
+/** zod's issues, one per unknown key. An unknown key near a missing one ("lenght" beside a
+ *  missing "length") is its misspelling: the unknown key is the root cause, with a hint, and the
+ *  `required` a follow-on. `knownKeys`: every field name of the schema, for hints otherwise. */
+export function fromZod(error: z.ZodError, knownKeys: readonly string[] = []): Issue[] {
   const out: Issue[] = [];
+  const required = new Map<string, Map<string, Issue>>(); // parent path → missing key → its issue
+  const unknown: Issue[] = [];
   for (const iss of error.issues) {
     const path = iss.path.map((k) => (typeof k === 'number' ? k : String(k)));
-    if (iss.code === 'unrecognized_keys') for (const key of iss.keys) out.push({ path: [...path, key], message: 'unknown field' });
-    else out.push({ path, message: iss.message });
+    if (iss.code === 'unrecognized_keys') {
+      for (const key of iss.keys) {
+        const issue: Issue = { path: [...path, key], message: 'unknown field' };
+        out.push(issue);
+        unknown.push(issue);
+      }
+      continue;
+    }
+    const issue: Issue = { path, message: iss.message };
+    out.push(issue);
+    const last = path[path.length - 1];
+    if (iss.message === 'required' && typeof last === 'string') {
+      const parent = formatPath(path.slice(0, -1));
+      if (!required.has(parent)) required.set(parent, new Map());
+      required.get(parent)!.set(last, issue);
+    }
   }
+  // Eager matching for the first unknown keys only (a hostile file may have 100,000 of them).
+  unknown.forEach((issue, n) => {
+    const key = String(issue.path[issue.path.length - 1]);
+    const missing = required.get(formatPath(issue.path.slice(0, -1)));
+    const match = missing && n < EAGER_MATCHES ? closest(key, missing.keys()) : undefined;
+    if (match !== undefined) {
+      missing!.get(match)!.followOn = true;
+      issue.hint = () => `did you mean ${quote(match)}?`;
+    } else issue.hint = () => didYouMean(key, knownKeys);
+  });
   return out;
 }
 
-export const prefixed = (prefix: Path, issues: Issue[]): Issue[] =>
-  issues.map((i) => ({ path: [...prefix, ...i.path], message: i.message }));
+/** How many unknown names are matched against the missing ones before the problems are sorted;
+ *  beyond that they only get a hint, if shown. */
+export const EAGER_MATCHES = 100;
 
-/** Sorted (numbers in paths compare as numbers: joints[2] before joints[10]) and deduplicated. */
-export function toResult<T>(issues: Issue[], value: () => T): Result<T> {
+/** ` (did you mean "x"?)` for the candidate closest to `name`, or undefined. */
+export function didYouMean(name: string, candidates: Iterable<string>): string | undefined {
+  const best = closest(name, candidates);
+  return best === undefined ? undefined : `did you mean ${quote(best)}?`;
+}
+
+export const prefixed = (prefix: Path, issues: readonly Issue[]): Issue[] => {
+  const out: Issue[] = [];
+  for (const i of issues) out.push({ ...i, path: [...prefix, ...i.path] });
+  return out;
+};
+
+/** Deduplicated; root causes first, then follow-ons, each in path order (numbers compare as
+ *  numbers: joints[2] before joints[10]); at most MAX_PROBLEMS_SHOWN lines, then `… and K more
+ *  problems`. `label` starts every line (`share link: creature.gravity: …`). */
+export function toResult<T>(issues: readonly Issue[], value: () => T, label?: string): Result<T> {
   if (issues.length === 0) return { ok: true, value: value() };
-  const lines = [...new Set(issues.map((i) => `${formatPath(i.path)}: ${i.message}`))];
-  return { ok: false, errors: lines.sort(naturalCompare) };
+  const byLine = new Map<string, Issue>();
+  for (const i of issues) {
+    const line = `${formatPath(i.path)}: ${i.message}`;
+    const seen = byLine.get(line);
+    // A problem reported twice is a root cause if either report says so.
+    if (!seen || (seen.followOn && !i.followOn)) byLine.set(line, i);
+  }
+  const keyed: { line: string; issue: Issue; followOn: boolean; tokens: string[] }[] = [];
+  for (const [line, issue] of byLine) keyed.push({ line, issue, followOn: issue.followOn === true, tokens: line.match(/\d+|\D+/g) ?? [] });
+  keyed.sort((a, b) => (a.followOn === b.followOn ? naturalCompare(a.tokens, b.tokens) : a.followOn ? 1 : -1));
+  const shown = keyed.slice(0, MAX_PROBLEMS_SHOWN).map(({ line, issue }) => {
+    const hint = issue.hint?.();
+    return hint ? `${line} (${hint})` : line;
+  });
+  const more = keyed.length - shown.length;
+  if (more > 0) shown.push(`… and ${more} more problem${more === 1 ? '' : 's'}`);
+  return { ok: false, errors: label === undefined ? shown : shown.map((l) => `${label}: ${l}`) };
 }
 
 // Locale-free natural order; Intl.Collator would make the order depend on the ICU build.
-function naturalCompare(a: string, b: string): number {
-  const ta = a.match(/\d+|\D+/g) ?? [];
-  const tb = b.match(/\d+|\D+/g) ?? [];
+function naturalCompare(ta: string[], tb: string[]): number {
   for (let i = 0; i < Math.min(ta.length, tb.length); i++) {
     const x = ta[i], y = tb[i];
     if (x === y) continue;
-    const nx = /^\d/.test(x), ny = /^\d/.test(y);
+    const nx = x.charCodeAt(0) >= 48 && x.charCodeAt(0) <= 57, ny = y.charCodeAt(0) >= 48 && y.charCodeAt(0) <= 57;
     if (nx && ny && Number(x) !== Number(y)) return Number(x) - Number(y);
     return x < y ? -1 : 1;
   }
   return ta.length - tb.length;
 }
 
-/** A JSON text's errors: a syntax error is one line, `JSON: <parser message>`. */
+/** A JSON text's errors: a syntax error is one line, `JSON: <parser message>`; a text nested
+ *  deeper than MAX_JSON_DEPTH is refused before it is parsed (`provenance.settings…: nested
+ *  deeper than 64`), so no later walk over the value can overflow the stack. */
 export function parseJsonText(text: string): { ok: true; value: unknown } | { ok: false; errors: string[] } {
+  const body = text.replace(/^\uFEFF/, ''); // editors may add a BOM
+  const deep = jsonTextDepth(body, MAX_JSON_DEPTH);
+  if (deep) return { ok: false, errors: [`${formatPath(deep)}…: nested deeper than ${MAX_JSON_DEPTH}`] }; // as bounds.ts depthError
   try {
-    return { ok: true, value: JSON.parse(text.replace(/^\uFEFF/, '')) }; // editors may add a BOM
+    return { ok: true, value: JSON.parse(body) };
   } catch (err) {
     return { ok: false, errors: [`JSON: ${(err as Error).message}`] };
   }
@@ -67,6 +151,6 @@ export const isObject = (x: unknown): x is Record<string, unknown> =>
 export function formatIssue(input: unknown, expected: string, kind: string, other: Record<string, string>): Issue[] {
   if (!isObject(input) || typeof input.format !== 'string' || input.format === expected) return [];
   const f = input.format;
-  const message = other[f] ? `"${f}" is a ${other[f]} file, not a ${kind} file` : `unknown format version "${f}" (this version of Windup reads "${expected}")`;
+  const message = Object.hasOwn(other, f) ? `"${f}" is a ${other[f]} file, not a ${kind} file` : `unknown format version ${quote(f)} (this version of Windup reads "${expected}")`;
   return [{ path: ['format'], message }];
 }

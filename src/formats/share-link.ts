@@ -7,8 +7,12 @@
 // has no checksum of its own: without it a changed character can decode to a different, valid
 // creature. base64url has no padding and must be canonical (unused trailing bits zero), so two
 // different fragments never stand for the same link.
-import { parseCreature } from './creature-file.ts';
-import { parseGait } from './gait-file.ts';
+import { MAX_JSON_DEPTH, MAX_SHARE_BYTES } from '../limits.ts';
+import { depthError, freeFormIssues } from './bounds.ts';
+import { creatureIssues } from './creature-file.ts';
+import { gaitIssues } from './gait-file.ts';
+import { jsonTextDepth } from './depth.ts';
+import { append, formatPath, isObject, prefixed, toResult, type Issue } from './issues.ts';
 import type { CreatureFile, GaitFile, Result } from './types.ts';
 
 export interface SharedState {
@@ -20,7 +24,7 @@ export interface SharedState {
 
 export const SHARE_VERSION = 1;
 /** Decompressed payloads over this many bytes are refused (a decompression bomb guard). */
-export const SHARE_MAX_BYTES = 2 * 1024 * 1024;
+export const SHARE_MAX_BYTES = MAX_SHARE_BYTES;
 
 const PREFIX = `w${SHARE_VERSION}.`;
 const TAG = 'share link';
@@ -46,6 +50,9 @@ export async function decodeShare(fragment: string): Promise<Result<SharedState>
   try {
     const text = await unpackShareText(String(fragment));
     if (!text.ok) return text;
+    // Measured on the text, before JSON.parse builds a value thousands deep.
+    const deep = jsonTextDepth(text.value, MAX_JSON_DEPTH);
+    if (deep) return fail(`${TAG}: ${formatPath(deep)}…: nested deeper than ${MAX_JSON_DEPTH}`);
     let json: unknown;
     try {
       json = JSON.parse(text.value);
@@ -60,40 +67,41 @@ export async function decodeShare(fragment: string): Promise<Result<SharedState>
 }
 
 /** Validates parsed JSON of the shape {v, creature, gait, settings?}; errors start with `label: `.
- *  The creature is checked like a file, the gait like a file against that creature. On success
- *  the value holds clones (no `v`). Shared with the autosave, which stores the same state. */
+ *  The creature is checked like a file, the gait like a file against that creature, the settings
+ *  as free-form JSON (depth, string lengths); at most MAX_PROBLEMS_SHOWN lines, as for a file. On
+ *  success the value holds clones (no `v`). Shared with the autosave, which stores the same state. */
 export function parseSharedState(input: unknown, label: string): Result<SharedState> {
   if (!isObject(input)) return fail(`${label}: expected an object {v, creature, gait, settings?}, got ${kindOf(input)}`);
-  const errors: string[] = [];
+  // Before anything walks it: a value nested thousands deep would overflow structuredClone.
+  const deep = depthError(input);
+  if (deep) return fail(`${label}: ${deep}`);
+  const issues: Issue[] = [];
   const v = input.v;
-  if (v === undefined) errors.push(`${label}: v: required`);
-  else if (typeof v !== 'number' || !Number.isInteger(v) || v < 1) errors.push(`${label}: v: expected ${SHARE_VERSION}, got ${JSON.stringify(v)}`);
+  if (v === undefined) issues.push({ path: ['v'], message: 'required' });
+  else if (typeof v !== 'number' || !Number.isInteger(v) || v < 1) issues.push({ path: ['v'], message: `expected ${SHARE_VERSION}, got ${clip(JSON.stringify(v))}` });
   else if (v > SHARE_VERSION) return fail(`${label}: version ${v} is newer than this app reads (${SHARE_VERSION})`);
   for (const key of Object.keys(input))
-    if (!['v', 'creature', 'gait', 'settings'].includes(key)) errors.push(`${label}: ${key}: unknown field`);
+    if (!['v', 'creature', 'gait', 'settings'].includes(key)) issues.push({ path: [key], message: 'unknown field' });
 
   let creature: CreatureFile | undefined;
-  if (input.creature === undefined) errors.push(`${label}: creature: required`);
+  if (input.creature === undefined) issues.push({ path: ['creature'], message: 'required' });
   else {
-    const c = parseCreature(input.creature);
-    if (c.ok) creature = c.value;
-    else errors.push(...under(label, 'creature', c.errors));
+    const c = creatureIssues(input.creature);
+    if (c.length === 0) creature = input.creature as CreatureFile;
+    else append(issues, prefixed(['creature'], c));
   }
-  let gait: GaitFile | undefined;
-  if (input.gait === undefined) errors.push(`${label}: gait: required`);
-  else {
-    // Against the creature when it is valid; alone otherwise, so its own errors still show.
-    const g = parseGait(input.gait, creature);
-    if (g.ok) gait = g.value;
-    else errors.push(...under(label, 'gait', g.errors));
-  }
+  // Against the creature when it is valid; alone otherwise, so its own errors still show.
+  if (input.gait === undefined) issues.push({ path: ['gait'], message: 'required' });
+  else append(issues, prefixed(['gait'], gaitIssues(input.gait, creature)));
   const settings = input.settings;
-  if (settings !== undefined && !isObject(settings)) errors.push(`${label}: settings: expected an object, got ${kindOf(settings)}`);
+  if (settings !== undefined && !isObject(settings)) issues.push({ path: ['settings'], message: `expected an object, got ${kindOf(settings)}` });
+  else if (settings !== undefined) append(issues, freeFormIssues(settings, ['settings']));
 
-  if (errors.length > 0 || !creature || !gait) return { ok: false, errors };
-  const value: SharedState = { creature, gait };
-  if (settings !== undefined) value.settings = structuredClone(settings) as Record<string, unknown>;
-  return { ok: true, value };
+  return toResult(issues, () => {
+    const value: SharedState = { creature: structuredClone(input.creature) as CreatureFile, gait: structuredClone(input.gait) as GaitFile };
+    if (settings !== undefined) value.settings = structuredClone(settings) as Record<string, unknown>;
+    return value;
+  }, label);
 }
 
 /** Low level: the fragment (`w1.…`) carrying `text`; no validation. encodeShare is this of the JSON. */
@@ -238,16 +246,6 @@ function crc32(bytes: Uint8Array): number {
 
 const fail = (...errors: string[]): { ok: false; errors: string[] } => ({ ok: false, errors });
 
-const isObject = (x: unknown): x is Record<string, unknown> => typeof x === 'object' && x !== null && !Array.isArray(x);
-
 const kindOf = (x: unknown): string => (x === null ? 'null' : Array.isArray(x) ? 'an array' : typeof x);
 
 const clip = (s: string): string => (s.length > 24 ? `${s.slice(0, 24)}…` : s);
-
-/** A loader's `joints[0].kp: …` as `share link: creature.joints[0].kp: …`; `(file): …` as `share link: creature: …`. */
-function under(label: string, field: string, errors: string[]): string[] {
-  return errors.map((e) => {
-    if (e.startsWith('(file): ')) return `${label}: ${field}: ${e.slice('(file): '.length)}`;
-    return `${label}: ${field}${e.startsWith('[') ? '' : '.'}${e}`;
-  });
-}

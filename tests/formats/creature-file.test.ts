@@ -159,9 +159,9 @@ describe('parseCreature refuses bad files with messages naming the field', () =>
       'links[0].mass: must be > 0',
       'links[1].inertia: must be > 0',
       'links[1].length: must be > 0',
-      'simulation.dt: must be ≤ 0.01',
+      'simulation.dt: 0.02 is above the largest time step, 0.01 s',
     ]);
-    expect(errorsAfter((c) => { c.simulation.dt = 0; })).toEqual(['simulation.dt: must be > 0']);
+    expect(errorsAfter((c) => { c.simulation.dt = 0; })).toEqual(['simulation.dt: 0 is below the smallest time step, 1e-6 s']);
   });
 
   it('refuses a range whose min exceeds its max, for actuators and limits', () => {

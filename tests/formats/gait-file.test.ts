@@ -124,7 +124,7 @@ describe('parseGait refuses bad files with messages naming the field', () => {
 
   it('requires one duration per pose, each positive', () => {
     expect(errorsAfter((g) => { g.durations.pop(); })).toEqual(['durations: expected 3 entries (one per pose), got 2']);
-    expect(errorsAfter((g) => { g.durations[1] = 0; g.durations[2] = -0.1; })).toEqual(['durations[1]: must be > 0', 'durations[2]: must be > 0']);
+    expect(errorsAfter((g) => { g.durations[1] = 0; g.durations[2] = -0.1; })).toEqual(['durations[1]: 0 is below the shortest duration, 0.0001 s', 'durations[2]: -0.1 is below the shortest duration, 0.0001 s']);
   });
 
   it('requires at least one pose', () => {

@@ -178,7 +178,8 @@ describe('damaged and hostile links give errors, never exceptions', () => {
   });
 
   it('accepts a payload just under the limit', async () => {
-    const settings = { padding: 'y'.repeat(1_500_000) };
+    // Strings in settings are held to MAX_STRING_LENGTH (100,000 characters); 15 of them make 1.5 MB.
+    const settings = { padding: Array.from({ length: 15 }, () => 'y'.repeat(100_000)) };
     const state: SharedState = { creature: LUXO, gait: HOP, settings };
     expect(await decodeShare(await encodeShare(state))).toEqual({ ok: true, value: state });
   });
