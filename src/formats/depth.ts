@@ -57,17 +57,28 @@ function keyOf(quoted: string): string {
  *  visited once per place, so the visits are capped too (a JSON text cannot exceed the cap). */
 export function valueDepth(value: unknown, max: number): { path: Path; reason: 'deep' | 'large' } | null {
   if (typeof value !== 'object' || value === null) return null;
-  const stack: { v: object; depth: number; path: Path }[] = [{ v: value, depth: 1, path: [] }];
+  // Parallel stacks, no closures: this runs over every value of a file before anything else.
+  const values: object[] = [value], depths: number[] = [1], paths: Path[] = [[]];
   let visits = 0;
-  while (stack.length > 0) {
-    const { v, depth, path } = stack.pop()!;
+  while (values.length > 0) {
+    const v = values.pop()!, depth = depths.pop()!, path = paths.pop()!;
     if (depth > max) return { path, reason: 'deep' };
     if (++visits > MAX_FILE_BYTES) return { path: [], reason: 'large' };
-    const child = (key: string | number, x: unknown) => {
-      if (typeof x === 'object' && x !== null) stack.push({ v: x, depth: depth + 1, path: path.length < SHOWN ? [...path, key] : path });
-    };
-    if (Array.isArray(v)) for (let i = v.length - 1; i >= 0; i--) child(i, v[i]);
-    else { const keys = Object.keys(v); for (let i = keys.length - 1; i >= 0; i--) child(keys[i], (v as Record<string, unknown>)[keys[i]]); }
+    const short = path.length < SHOWN;
+    if (Array.isArray(v)) {
+      for (let i = v.length - 1; i >= 0; i--) {
+        const x: unknown = v[i];
+        if (typeof x !== 'object' || x === null) continue;
+        values.push(x); depths.push(depth + 1); paths.push(short ? [...path, i] : path);
+      }
+    } else {
+      const keys = Object.keys(v);
+      for (let i = keys.length - 1; i >= 0; i--) {
+        const x: unknown = (v as Record<string, unknown>)[keys[i]];
+        if (typeof x !== 'object' || x === null) continue;
+        values.push(x); depths.push(depth + 1); paths.push(short ? [...path, keys[i]] : path);
+      }
+    }
   }
   return null;
 }

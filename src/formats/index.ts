@@ -5,3 +5,4 @@ export { parseGait, parseGaitText, serialiseGait } from './gait-file.ts';
 export { creatureSchema } from './creature-schema.ts';
 export { gaitSchema } from './gait-schema.ts';
 export { creatureJsonSchema, gaitJsonSchema } from './json-schema.ts';
+export { decodeFileBytes } from './decode.ts';

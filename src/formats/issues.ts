@@ -45,15 +45,17 @@ export function append<T>(to: T[], from: readonly T[]): T[] {
 export function fromZod(error: z.ZodError, knownKeys: readonly string[] = []): Issue[] {
   const out: Issue[] = [];
   const required = new Map<string, Map<string, Issue>>(); // parent path → missing key → its issue
-  const unknown: Issue[] = [];
+  const unknown: { parent: string; keys: string[]; issues: Issue[] }[] = [];
   for (const iss of error.issues) {
     const path = iss.path.map((k) => (typeof k === 'number' ? k : String(k)));
     if (iss.code === 'unrecognized_keys') {
+      const group = { parent: formatPath(path), keys: iss.keys, issues: [] as Issue[] };
       for (const key of iss.keys) {
         const issue: Issue = { path: [...path, key], message: 'unknown field' };
         out.push(issue);
-        unknown.push(issue);
+        group.issues.push(issue);
       }
+      unknown.push(group);
       continue;
     }
     const issue: Issue = { path, message: iss.message };
@@ -66,15 +68,17 @@ export function fromZod(error: z.ZodError, knownKeys: readonly string[] = []): I
     }
   }
   // Eager matching for the first unknown keys only (a hostile file may have 100,000 of them).
-  unknown.forEach((issue, n) => {
-    const key = String(issue.path[issue.path.length - 1]);
-    const missing = required.get(formatPath(issue.path.slice(0, -1)));
-    const match = missing && n < EAGER_MATCHES ? closest(key, missing.keys()) : undefined;
-    if (match !== undefined) {
-      missing!.get(match)!.followOn = true;
-      issue.hint = () => `did you mean ${quote(match)}?`;
-    } else issue.hint = () => didYouMean(key, knownKeys);
-  });
+  let eager = 0;
+  for (const { parent, keys, issues } of unknown) {
+    const missing = required.get(parent);
+    keys.forEach((key, n) => {
+      const match = missing && eager++ < EAGER_MATCHES ? closest(key, missing.keys()) : undefined;
+      if (match !== undefined) {
+        missing!.get(match)!.followOn = true;
+        issues[n].hint = () => `did you mean ${quote(match)}?`;
+      } else issues[n].hint = () => didYouMean(key, knownKeys);
+    });
+  }
   return out;
 }
 
@@ -106,28 +110,30 @@ export function toResult<T>(issues: readonly Issue[], value: () => T, label?: st
     // A problem reported twice is a root cause if either report says so.
     if (!seen || (seen.followOn && !i.followOn)) byLine.set(line, i);
   }
-  const keyed: { line: string; issue: Issue; followOn: boolean; tokens: string[] }[] = [];
-  for (const [line, issue] of byLine) keyed.push({ line, issue, followOn: issue.followOn === true, tokens: line.match(/\d+|\D+/g) ?? [] });
-  keyed.sort((a, b) => (a.followOn === b.followOn ? naturalCompare(a.tokens, b.tokens) : a.followOn ? 1 : -1));
-  const shown = keyed.slice(0, MAX_PROBLEMS_SHOWN).map(({ line, issue }) => {
+  // The first MAX_PROBLEMS_SHOWN in order, kept in a small sorted buffer: one pass, no full sort
+  // of what may be 125,000 lines.
+  const top: { key: string; line: string; issue: Issue }[] = [];
+  for (const [line, issue] of byLine) {
+    const key = sortKey(line, issue.followOn === true);
+    if (top.length === MAX_PROBLEMS_SHOWN && key >= top[top.length - 1].key) continue;
+    let at = top.length;
+    while (at > 0 && top[at - 1].key > key) at--;
+    top.splice(at, 0, { key, line, issue });
+    if (top.length > MAX_PROBLEMS_SHOWN) top.pop();
+  }
+  const shown = top.map(({ line, issue }) => {
     const hint = issue.hint?.();
     return hint ? `${line} (${hint})` : line;
   });
-  const more = keyed.length - shown.length;
+  const more = byLine.size - shown.length;
   if (more > 0) shown.push(`… and ${more} more problem${more === 1 ? '' : 's'}`);
   return { ok: false, errors: label === undefined ? shown : shown.map((l) => `${label}: ${l}`) };
 }
 
-// Locale-free natural order; Intl.Collator would make the order depend on the ICU build.
-function naturalCompare(ta: string[], tb: string[]): number {
-  for (let i = 0; i < Math.min(ta.length, tb.length); i++) {
-    const x = ta[i], y = tb[i];
-    if (x === y) continue;
-    const nx = x.charCodeAt(0) >= 48 && x.charCodeAt(0) <= 57, ny = y.charCodeAt(0) >= 48 && y.charCodeAt(0) <= 57;
-    if (nx && ny && Number(x) !== Number(y)) return Number(x) - Number(y);
-    return x < y ? -1 : 1;
-  }
-  return ta.length - tb.length;
+/** Root causes before follow-ons, then natural order: numbers zero-padded, so that joints[2]
+ *  sorts before joints[10] in a plain (locale-free) string comparison. */
+function sortKey(line: string, followOn: boolean): string {
+  return (followOn ? '1' : '0') + line.replace(/\d+/g, (d) => d.padStart(16, '0'));
 }
 
 /** A JSON text's errors: a syntax error is one line, `JSON: <parser message>`; a text nested
