@@ -16,7 +16,7 @@ import type { Result } from './types.ts';
  * The CLI (src/cli) and the app's import (src/ui) call this, then parseCreatureText/parseGaitText.
  */
 export function decodeFileBytes(bytes: Uint8Array, limit: number = MAX_FILE_BYTES): Result<string> {
-  if (bytes.length > limit) return { ok: false, errors: [`too large: over ${limit} bytes (${mb(limit)}); refused`] };
+  if (bytes.length > limit) return { ok: false, errors: [`too large: more than ${limit} bytes${limit >= 1024 * 1024 ? ` (${mb(limit)})` : ''}; refused`] };
   try {
     return { ok: true, value: new TextDecoder('utf-8', { fatal: true }).decode(bytes) };
   } catch {
@@ -25,7 +25,7 @@ export function decodeFileBytes(bytes: Uint8Array, limit: number = MAX_FILE_BYTE
   }
 }
 
-const mb = (n: number): string => (n >= 1024 * 1024 ? `${+(n / 1024 / 1024).toFixed(1)} MB` : `${n} bytes`);
+const mb = (n: number): string => `${+(n / 1024 / 1024).toFixed(1)} MB`;
 
 /** Offset of the first byte that does not start a well-formed UTF-8 sequence (RFC 3629: no
  *  overlong forms, no surrogates, nothing above U+10FFFF); only called once decoding has failed. */

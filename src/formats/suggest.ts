@@ -1,7 +1,7 @@
 // "did you mean …?": the candidate a misspelt name most likely stands for, by edit distance.
 import { MAX_NAME_LENGTH } from '../limits.ts';
 
-/** The candidate nearest `name` (Levenshtein distance, ties: the first), if it is near enough to
+/** The candidate nearest `name` (edit distance, ties: the first), if it is near enough to
  *  be a slip: at most a third of the name's length, between 1 and 3 edits. Case differences
  *  alone count as one edit. Bounded: names longer than any valid one get no suggestion. */
 export function closest(name: string, candidates: Iterable<string>): string | undefined {
@@ -16,19 +16,22 @@ export function closest(name: string, candidates: Iterable<string>): string | un
   return best;
 }
 
-/** Levenshtein distance of a and b, or `stop` as soon as it cannot be below `stop`. */
+/** Edit distance of a and b, a swap of neighbours counting as one edit ("bsae" → "base";
+ *  optimal string alignment), or `stop` as soon as it cannot be below `stop`. */
 function distance(a: string, b: string, stop: number): number {
-  let prev = new Array<number>(b.length + 1), row = new Array<number>(b.length + 1);
+  let before = new Array<number>(b.length + 1), prev = new Array<number>(b.length + 1), row = new Array<number>(b.length + 1);
   for (let j = 0; j <= b.length; j++) prev[j] = j;
   for (let i = 1; i <= a.length; i++) {
     row[0] = i;
     let least = i;
     for (let j = 1; j <= b.length; j++) {
-      row[j] = Math.min(prev[j] + 1, row[j - 1] + 1, prev[j - 1] + (a[i - 1] === b[j - 1] ? 0 : 1));
-      if (row[j] < least) least = row[j];
+      let d = Math.min(prev[j] + 1, row[j - 1] + 1, prev[j - 1] + (a[i - 1] === b[j - 1] ? 0 : 1));
+      if (i > 1 && j > 1 && a[i - 1] === b[j - 2] && a[i - 2] === b[j - 1]) d = Math.min(d, before[j - 2] + 1);
+      row[j] = d;
+      if (d < least) least = d;
     }
     if (least >= stop) return stop;
-    [prev, row] = [row, prev];
+    [before, prev, row] = [prev, row, before];
   }
   return prev[b.length];
 }
