@@ -30,7 +30,7 @@ function targets(files: Files, path: string): Target[] | string {
   if (pose) {
     const k = Number(pose[1]);
     if (k >= gait.poses.length) return `${path}: the gait has ${gait.poses.length} poses`;
-    if (!(pose[2] in gait.poses[k])) return `${path}: no actuated joint named "${pose[2]}"`;
+    if (!Object.hasOwn(gait.poses[k], pose[2])) return `${path}: no actuated joint named "${pose[2]}"`;
     return [{ obj: gait.poses[k], key: pose[2] }];
   }
   if (path === 'gravity') return [{ obj: creature as unknown as Record<string, unknown>, key: 'gravity' }];
@@ -48,6 +48,9 @@ function targets(files: Files, path: string): Target[] | string {
     return links.map((l) => ({ obj: l as unknown as Record<string, unknown>, key: parts[2] }));
   }
   if (parts[0] === 'joints' && parts.length === 4 && (parts[2] === 'actuator' || parts[2] === 'passive')) {
+    // Only the numeric fields: `obj["__proto__"] = v` would silently set nothing.
+    const ok = parts[2] === 'actuator' ? ['kp', 'kd', 'maxTorque', 'minDeg', 'maxDeg'] : ['kp', 'kd', 'restDeg'];
+    if (!ok.includes(parts[3])) return `${path}: expected joints.<joint>.${parts[2]}.${ok.join('|')}`;
     const joints = creature.joints.filter((j) => (parts[1] === '*' || j.name === parts[1]) && j[parts[2] as 'actuator' | 'passive']);
     if (joints.length === 0) return `${path}: no joint${parts[1] === '*' ? '' : ` named "${parts[1]}"`} with ${parts[2] === 'actuator' ? 'an actuator' : 'a passive spring'}`;
     return joints.map((j) => ({ obj: j[parts[2] as 'actuator' | 'passive'] as unknown as Record<string, unknown>, key: parts[3] }));
