@@ -10,7 +10,7 @@ import type { Model } from '../sim/model.ts';
 import { copyState, createState } from '../sim/state.ts';
 import { step } from '../sim/step.ts';
 import { log } from '../sim/fmath.ts'; // portable: the app and the CLI agree to the bit
-import { MAX_TRIAL_STEPS } from '../limits.ts';
+import { cycleStepBound } from './cycle-bound.ts';
 
 export interface LyapunovResult {
   perSecond: number; // 1/s
@@ -24,11 +24,14 @@ export function largestLyapunov(m: Model, ctrl: Controller, cycles: number, tran
   let period = 0;
   for (let k = 0; k < ctrl.nState; k++) period += ctrl.durations[k];
   const a = createState(m), b = createState(m);
-  // false when the cycle did not end within MAX_TRIAL_STEPS steps (bounded whatever the gait).
+  // false when the cycle did not end within its bound (cycle-bound.ts), whatever the gait.
+  const bound = cycleStepBound(ctrl, dt);
+  if (typeof bound === 'string') return { perSecond: NaN, perCycle: NaN, cycles: 0 };
   const runCycle = (...ss: (typeof a)[]): boolean => {
-    for (let n = 0; n < MAX_TRIAL_STEPS; n++) {
+    for (let n = 0; n <= bound; n++) {
       const before = ss[0].ctrlCycles;
       for (const s of ss) step(m, s, ctrl, dt);
+      if (ss[0].ctrlOverrun !== 0) return false; // an invalid gait: states shorter than a step
       if (ss[0].ctrlCycles !== before) return true;
     }
     return false;

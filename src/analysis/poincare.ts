@@ -7,7 +7,7 @@ import { updateKinematics } from '../sim/kinematics.ts';
 import type { Model } from '../sim/model.ts';
 import { createState, type State } from '../sim/state.ts';
 import { step } from '../sim/step.ts';
-import { MAX_TRIAL_STEPS } from '../limits.ts';
+import { cycleStepBound } from './cycle-bound.ts';
 import type { Reader } from './variables.ts';
 
 export interface Section {
@@ -39,6 +39,9 @@ export function poincareSection(m: Model, ctrl: Controller, cycles: number, read
     out.times.push(s.t);
   };
   record();
+  // Bounded whatever the gait: a cycle that cannot end fails instead of spinning.
+  const bound = cycleStepBound(ctrl, dt);
+  if (typeof bound === 'string') return { ...out, failed: true, reason: `cannot run: ${bound}` };
   let k = 0, cycleStart = 0;
   while (out.states.length <= cycles) {
     const before = s.ctrlCycles;
@@ -49,11 +52,14 @@ export function poincareSection(m: Model, ctrl: Controller, cycles: number, read
       break;
     }
     if (s.ctrlCycles !== before) { record(); cycleStart = k; }
-    // Bounded whatever the gait: a cycle that never ends (an event that never fires under
-    // unvalidated input, a zero step) fails instead of spinning.
-    else if (k - cycleStart >= MAX_TRIAL_STEPS) {
+    else if (k - cycleStart > bound) {
       out.failed = true;
-      out.reason = `no control cycle completed within ${MAX_TRIAL_STEPS} steps (t = ${s.t.toFixed(3)} s)`;
+      out.reason = `no control cycle completed within ${bound} steps (t = ${s.t.toFixed(3)} s)`;
+      break;
+    }
+    if (s.ctrlOverrun !== 0) {
+      out.failed = true;
+      out.reason = `controller: states far shorter than the time step at t = ${s.t.toFixed(3)} s`;
       break;
     }
   }

@@ -121,7 +121,7 @@ export function runTrial(model: Model, ctrl: Controller | null, options: TrialOp
 
 /** Why a trial cannot be run at all, or null. Every check is one a validated file passes. */
 function refusal(duration: number, dt: number, ctrl: Controller | null): string | null {
-  if (!(dt >= MIN_DT) || !Number.isFinite(dt)) return `cannot run: time step ${dt} s (the smallest is ${MIN_DT} s)`;
+  if (!(dt >= MIN_DT) || !Number.isFinite(dt)) return `cannot run: time step ${dt} s (the smallest is ${MIN_DT.toExponential()} s)`;
   if (!(duration >= 0) || !Number.isFinite(duration)) return `cannot run: duration ${duration} s`;
   const nSteps = Math.round(duration / dt);
   if (nSteps > MAX_TRIAL_STEPS) return `cannot run: ${duration} s at a step of ${dt} s is ${nSteps} steps (at most ${MAX_TRIAL_STEPS})`;
