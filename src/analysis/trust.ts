@@ -9,6 +9,7 @@
 // analysis workers); `assessTrust` runs them all in this thread. Depends only on src/sim,
 // src/analysis, src/search/evaluation.ts and src/formats, so it runs unchanged in a Web Worker.
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
+import { MAX_DT, MIN_DT } from '../limits.ts';
 import { compile, compileGait, runTrial, type Controller, type Model, type State } from '../sim/index.ts';
 import { perturbStart, scoreOf, type Metric, type RobustStarts } from '../search/evaluation.ts';
 import { sectionTolerance } from './bifurcation.ts';
@@ -94,7 +95,8 @@ export function trustSettings(creature: CreatureFile, gait: GaitFile, o: TrustOp
   const members = o.members ?? DEFAULT_MEMBERS;
   const wanted = o.cycles ?? DEFAULT_CYCLES;
   const duration = o.duration ?? 4;
-  if (!(dt > 0 && dt <= 0.01)) throw new RangeError(`dt: must be > 0 and ≤ 0.01 s (got ${dt})`);
+  // The limits of src/limits.ts, at dt/4 too (the verdict compares dt, dt/2 and dt/4).
+  if (!(dt >= 4 * MIN_DT && dt <= MAX_DT)) throw new RangeError(`dt: must be ≥ ${(4 * MIN_DT).toExponential()} and ≤ ${MAX_DT} s (got ${dt})`);
   if (!(Number.isInteger(members) && members >= 1 && members <= MAX_MEMBERS)) throw new RangeError(`members: must be an integer in 1–${MAX_MEMBERS}`);
   if (!(Number.isInteger(wanted) && wanted >= 2 && wanted <= MAX_CYCLES)) throw new RangeError(`cycles: must be an integer in 2–${MAX_CYCLES}`);
   if (!(duration > 0 && duration <= 60)) throw new RangeError(`duration: must be > 0 and ≤ 60 s`);

@@ -4,7 +4,7 @@
 // `push(...all)` (which overflows the stack), and at most MAX_PROBLEMS_SHOWN are printed, root
 // causes before the problems that follow from them.
 import type { z } from 'zod';
-import { MAX_JSON_DEPTH, MAX_NAME_LENGTH, MAX_PROBLEMS_SHOWN } from '../limits.ts';
+import { MAX_FILE_BYTES, MAX_JSON_DEPTH, MAX_NAME_LENGTH, MAX_PROBLEMS_SHOWN } from '../limits.ts';
 import { closest } from './suggest.ts';
 import { jsonTextDepth } from './depth.ts';
 import type { Result } from './types.ts';
@@ -140,6 +140,9 @@ function sortKey(line: string, followOn: boolean): string {
  *  deeper than MAX_JSON_DEPTH is refused before it is parsed (`provenance.settings…: nested
  *  deeper than 64`), so no later walk over the value can overflow the stack. */
 export function parseJsonText(text: string): { ok: true; value: unknown } | { ok: false; errors: string[] } {
+  // A pasted text (the JSON editor) is held to the file limit too; a file within it in bytes is
+  // within it in characters.
+  if (text.length > MAX_FILE_BYTES) return { ok: false, errors: [`(file): too large: more than ${MAX_FILE_BYTES} characters; refused`] };
   const body = text.replace(/^\uFEFF/, ''); // editors may add a BOM
   const deep = jsonTextDepth(body, MAX_JSON_DEPTH);
   if (deep) return { ok: false, errors: [`${formatPath(deep)}…: nested deeper than ${MAX_JSON_DEPTH}`] }; // as bounds.ts depthError

@@ -140,6 +140,10 @@ describe('deep nesting', () => {
     expect(errors(parseGaitText(JSON.stringify(at(MAX_JSON_DEPTH - 2))))).toEqual([line]);
   });
 
+  it('refuses a text longer than MAX_FILE_BYTES before reading it', () => {
+    expect(errors(parseCreatureText(' '.repeat(MAX_FILE_BYTES + 1)))).toEqual([`(file): too large: more than ${MAX_FILE_BYTES} characters; refused`]);
+  });
+
   it('reads MAX_FILE_BYTES of brackets without a RangeError', () => {
     const open = '['.repeat(MAX_FILE_BYTES);
     const half = '['.repeat(MAX_FILE_BYTES / 2) + ']'.repeat(MAX_FILE_BYTES / 2);
