@@ -147,7 +147,7 @@ describe('deep nesting', () => {
   it('reads MAX_FILE_BYTES of brackets without a RangeError', () => {
     const open = '['.repeat(MAX_FILE_BYTES);
     const half = '['.repeat(MAX_FILE_BYTES / 2) + ']'.repeat(MAX_FILE_BYTES / 2);
-    for (const t of [open, half, `{"a":${'{"a":'.repeat(MAX_FILE_BYTES / 5)}`]) {
+    for (const t of [open, half, `{"a":${'{"a":'.repeat(MAX_FILE_BYTES / 5 - 1)}`]) {
       expect(() => parseCreatureText(t)).not.toThrow();
       expect(errors(parseCreatureText(t))).toHaveLength(1);
       expect(errors(parseGaitText(t))[0]).toMatch(/nested deeper than 64$/);
