@@ -1,9 +1,9 @@
 // A trial (paper §3): the creature starts at rest in its initial pose, the gait drives it for
 // `duration` seconds, and the run is scored. A simulation that blows up ends early with
 // `failed: true` and a reason; it never throws into a search. Nor does a trial it cannot run (a
-// time step below MIN_DT, more than MAX_TRIAL_STEPS steps, a duration that is not a positive
-// number): it fails at once, with the reason, whatever the caller skipped validating.
-import { MAX_STATES_PER_STEP, MAX_TRIAL_STEPS, MIN_DT } from '../limits.ts';
+// time step below MIN_DT, more than MAX_TRIAL_STEPS steps or MAX_TRIAL_SECONDS, a duration that
+// is not a number ≥ 0): it fails at once, with the reason, whatever the caller skipped validating.
+import { MAX_STATES_PER_STEP, MAX_TRIAL_SECONDS, MAX_TRIAL_STEPS, MIN_DT } from '../limits.ts';
 import type { Controller } from './controller.ts';
 import { updateKinematics } from './kinematics.ts';
 import { centreOfMass, kineticEnergy } from './metrics.ts';
@@ -123,6 +123,7 @@ export function runTrial(model: Model, ctrl: Controller | null, options: TrialOp
 function refusal(duration: number, dt: number, ctrl: Controller | null): string | null {
   if (!(dt >= MIN_DT) || !Number.isFinite(dt)) return `cannot run: time step ${dt} s (the smallest is ${MIN_DT.toExponential()} s)`;
   if (!(duration >= 0) || !Number.isFinite(duration)) return `cannot run: duration ${duration} s`;
+  if (duration > MAX_TRIAL_SECONDS) return `cannot run: duration ${duration} s (at most ${MAX_TRIAL_SECONDS} s)`;
   const nSteps = Math.round(duration / dt);
   if (nSteps > MAX_TRIAL_STEPS) return `cannot run: ${duration} s at a step of ${dt} s is ${nSteps} steps (at most ${MAX_TRIAL_STEPS})`;
   if (ctrl) {

@@ -6,7 +6,7 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { parseCreature, parseCreatureText, parseGaitText, type CreatureFile } from '../../src/formats/index.ts';
-import { MAX_STATES_PER_STEP, MAX_TRIAL_STEPS, MIN_DT } from '../../src/limits.ts';
+import { MAX_STATES_PER_STEP, MAX_TRIAL_SECONDS, MAX_TRIAL_STEPS, MIN_DT } from '../../src/limits.ts';
 import { compile, compileGait, createState, makeController, runTrial, step } from '../../src/sim/index.ts';
 import { hostileNames } from '../formats/hostile-names.ts';
 
@@ -36,6 +36,7 @@ describe('trials that cannot be run fail at once, with the reason', () => {
     expect(r).toMatchObject({ failed: true, steps: 0 });
     expect(r.reason).toBe(`cannot run: 3600 s at a step of 0.0001 s is 36000000 steps (at most ${MAX_TRIAL_STEPS})`);
     for (const duration of [NaN, -1, Infinity]) expect(runTrial(model, hop, { duration }).reason).toMatch(/^cannot run: duration/);
+    expect(runTrial(model, hop, { duration: MAX_TRIAL_SECONDS + 1, dt: 0.01 }).reason).toBe(`cannot run: duration ${MAX_TRIAL_SECONDS + 1} s (at most ${MAX_TRIAL_SECONDS} s)`);
     expect(runTrial(model, hop, { duration: 0 })).toMatchObject({ failed: false, steps: 0 });
   });
 
