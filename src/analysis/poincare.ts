@@ -7,6 +7,7 @@ import { updateKinematics } from '../sim/kinematics.ts';
 import type { Model } from '../sim/model.ts';
 import { createState, type State } from '../sim/state.ts';
 import { step } from '../sim/step.ts';
+import { cycleStepBound } from './cycle-bound.ts';
 import type { Reader } from './variables.ts';
 
 export interface Section {
@@ -38,7 +39,10 @@ export function poincareSection(m: Model, ctrl: Controller, cycles: number, read
     out.times.push(s.t);
   };
   record();
-  let k = 0;
+  // Bounded whatever the gait: a cycle that cannot end fails instead of spinning.
+  const bound = cycleStepBound(ctrl, dt);
+  if (typeof bound === 'string') return { ...out, failed: true, reason: `cannot run: ${bound}` };
+  let k = 0, cycleStart = 0;
   while (out.states.length <= cycles) {
     const before = s.ctrlCycles;
     step(m, s, ctrl, dt);
@@ -47,7 +51,17 @@ export function poincareSection(m: Model, ctrl: Controller, cycles: number, read
       out.reason = `non-finite state at t = ${s.t.toFixed(3)} s`;
       break;
     }
-    if (s.ctrlCycles !== before) record();
+    if (s.ctrlCycles !== before) { record(); cycleStart = k; }
+    else if (k - cycleStart > bound) {
+      out.failed = true;
+      out.reason = `no control cycle completed within ${bound} steps (t = ${s.t.toFixed(3)} s)`;
+      break;
+    }
+    if (s.ctrlOverrun !== 0) {
+      out.failed = true;
+      out.reason = `controller: states far shorter than the time step at t = ${s.t.toFixed(3)} s`;
+      break;
+    }
   }
   return out;
 }
