@@ -4,6 +4,7 @@
 // parameter per state says which event ends it: a categorical choice stored as a number in
 // [0, nChoices) and floored, so every optimiser works on it unchanged; the durations are then
 // the timeouts. A point is a Float64Array in that order.
+import { getOwn } from '../formats/own.ts';
 import { GAIT_FORMAT, GAIT_FORMAT_EVENTS, type GaitFile, type Interpolation, type TransitionEvent } from '../formats/types.ts';
 import { updateKinematics } from '../sim/kinematics.ts';
 import type { Model } from '../sim/model.ts';
@@ -159,7 +160,7 @@ export function toGaitFile(space: Space, creatureName: string, x: ArrayLike<numb
 /** A point from a gait file with the space's shape (for starting a search from a shipped gait). */
 export function fromGaitFile(space: Space, gait: GaitFile): Float64Array {
   const x = new Float64Array(space.size);
-  gait.poses.forEach((pose, k) => space.actNames.forEach((name, i) => (x[k * space.nAct + i] = pose[name])));
+  gait.poses.forEach((pose, k) => space.actNames.forEach((name, i) => (x[k * space.nAct + i] = getOwn(pose, name) ?? NaN)));
   const nPose = space.spec.nState * space.nAct;
   if (space.spec.timing === 'period') x[nPose] = gait.durations.reduce((a, b) => a + b, 0);
   else if (space.spec.timing === 'durations') gait.durations.forEach((d, k) => (x[nPose + k] = d));

@@ -37,7 +37,7 @@ export interface GaitTrace {
 /** One trial of `duration` s, every step recorded (so the per-joint effort sums to the trial's). */
 export function traceGait(files: Files, duration: number): GaitTrace {
   const m = compile(files.creature);
-  const joints: Record<string, JointTrace> = {};
+  const joints: Record<string, JointTrace> = Object.create(null); // names are data: "__proto__" is a key
   const bodies = files.creature.joints.map((j) => ({ name: j.name, b: m.jointBody.get(j.name)! }));
   for (const j of bodies) joints[j.name] = { t: [], target: [], angle: [], torque: [] };
   const effort = new Float64Array(m.nBody);

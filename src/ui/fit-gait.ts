@@ -1,6 +1,7 @@
 // Keeps a gait valid for a creature whose joints or ranges changed (a JSON edit, a slider): every
 // actuated joint gets an angle inside its range, unknown joints are dropped. A creature with no
 // gait gets a neutral one (every joint mid-range, 3 states).
+import { getOwn, setOwn } from '../formats/own.ts';
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
 
 const clamp = (v: number, lo: number, hi: number) => Math.min(hi, Math.max(lo, v));
@@ -15,8 +16,8 @@ export function fitGait(creature: CreatureFile, gait: GaitFile | null): GaitFile
     const out: Record<string, number> = {};
     for (const j of actuated) {
       const a = j.actuator!;
-      const v = pose[j.name];
-      out[j.name] = typeof v === 'number' && Number.isFinite(v) ? clamp(v, a.minDeg, a.maxDeg) : (a.minDeg + a.maxDeg) / 2;
+      const v = getOwn(pose, j.name);
+      setOwn(out, j.name, typeof v === 'number' && Number.isFinite(v) ? clamp(v, a.minDeg, a.maxDeg) : (a.minDeg + a.maxDeg) / 2);
     }
     return out;
   });
