@@ -51,8 +51,8 @@ export function gaitCountIssues(g: unknown): Issue[] {
   return out;
 }
 
-/** Free-form JSON (provenance, settings): every string at most MAX_STRING_LENGTH characters and
- *  every key at most MAX_NAME_LENGTH. Iterative; call after depthIssues has passed. */
+/** Free-form JSON (provenance, settings): every string at most MAX_STRING_LENGTH characters, every
+ *  number finite (so the part round-trips) and every key at most MAX_NAME_LENGTH. Iterative; call after depthIssues has passed. */
 export function freeFormIssues(value: unknown, at: Path): Issue[] {
   const out: Issue[] = [];
   const stack: { v: unknown; path: Path }[] = [{ v: value, path: at }];
@@ -60,6 +60,9 @@ export function freeFormIssues(value: unknown, at: Path): Issue[] {
     const { v, path } = stack.pop()!;
     if (typeof v === 'string') {
       if (v.length > MAX_STRING_LENGTH) out.push({ path, message: `must be at most ${MAX_STRING_LENGTH} characters (it has ${v.length})` });
+    } else if (typeof v === 'number') {
+      // JSON has no Infinity: 1e400 parses to it and would be written back as null.
+      if (!Number.isFinite(v)) out.push({ path, message: 'must be a finite number' });
     } else if (Array.isArray(v)) {
       for (let i = v.length - 1; i >= 0; i--) stack.push({ v: v[i], path: [...path, i] });
     } else if (isObject(v)) {

@@ -127,7 +127,15 @@ export function toResult<T>(issues: readonly Issue[], value: () => T, label?: st
   });
   const more = byLine.size - shown.length;
   if (more > 0) shown.push(`… and ${more} more problem${more === 1 ? '' : 's'}`);
-  return { ok: false, errors: label === undefined ? shown : shown.map((l) => `${label}: ${l}`) };
+  const lines = shown.map(oneLine);
+  return { ok: false, errors: label === undefined ? lines : lines.map((l) => `${label}: ${l}`) };
+}
+
+/** A problem is one line whatever the file's names hold: line breaks and other control characters
+ *  in a key or a quoted name are shown escaped (\r, \n, \u001b), never as themselves. */
+export function oneLine(line: string): string {
+  return line.replace(/[\u0000-\u001f\u007f-\u009f\u2028\u2029]/g, (c) =>
+    c === '\n' ? '\\n' : c === '\r' ? '\\r' : c === '\t' ? '\\t' : `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`);
 }
 
 /** Root causes before follow-ons, then natural order: numbers zero-padded, so that joints[2]
@@ -149,7 +157,7 @@ export function parseJsonText(text: string): { ok: true; value: unknown } | { ok
   try {
     return { ok: true, value: JSON.parse(body) };
   } catch (err) {
-    return { ok: false, errors: [`JSON: ${(err as Error).message}`] };
+    return { ok: false, errors: [oneLine(`JSON: ${(err as Error).message}`)] }; // V8 quotes the text, line breaks and all
   }
 }
 

@@ -7,8 +7,9 @@
 // Saving never validates (an autosave must not lose work in progress) and never throws; reading
 // validates like files. An entry that cannot be read (damaged, of a newer version, too large) is
 // kept aside: never written over and never pruned, until the user downloads or discards it.
+import { oneLine } from '../formats/issues.ts';
 import { parseSharedState, type SharedState } from '../formats/share-link.ts';
-import { MAX_SAVED_SESSIONS, MAX_SESSION_BYTES } from '../limits.ts';
+import { MAX_PROBLEMS_SHOWN, MAX_SAVED_SESSIONS, MAX_SESSION_BYTES } from '../limits.ts';
 
 export type { SharedState };
 
@@ -42,6 +43,14 @@ const TAG = 'autosave';
 const MAX_TITLE = 120; // characters of a title kept
 
 export const sessionKey = (id: string) => SESSION_PREFIX + id;
+
+/** As a file's problems are shown: one line each (a parser message may quote a line break), the
+ *  first MAX_PROBLEMS_SHOWN, then "… and K more problems". */
+function capped(errors: string[]): string[] {
+  const lines = errors.slice(0, MAX_PROBLEMS_SHOWN).map(oneLine);
+  const more = errors.length - lines.length;
+  return more > 0 ? [...lines, `${TAG}: … and ${more} more problem${more === 1 ? '' : 's'}`] : lines;
+}
 
 /** A fresh session id: short, random, safe in a storage key. */
 export function newSessionId(): string {
@@ -120,7 +129,7 @@ export function rawEntry(storage: StorageLike, key: string): string | null {
 /** Validates one entry's text. A legacy (v1) entry is read into the current shape, id from its key. */
 export function parseEntry(key: string, text: string): Listed {
   const chars = text.length;
-  const fail = (errors: string[], extra: { savedAt?: string; title?: string } = {}): Listed => ({ key, ok: false, errors, chars, ...extra });
+  const fail = (errors: string[], extra: { savedAt?: string; title?: string } = {}): Listed => ({ key, ok: false, errors: capped(errors), chars, ...extra });
   // Not parsed at all beyond the limit: a huge entry could take the tab's memory with it.
   if (chars > MAX_SESSION_BYTES) return fail([`${TAG}: the saved session is ${kB(chars)}, over the ${kB(MAX_SESSION_BYTES)} limit`]);
   let json: unknown;

@@ -60,7 +60,7 @@ export function guard<T>(f: () => T): { value: T } | { violation: Violation } {
 }
 
 const TOP_FIELDS = new Set(['format', 'name', 'description', 'gravity', 'ground', 'simulation', 'links', 'root', 'joints', 'initial',
-  'creature', 'creatureFile', 'interpolation', 'poses', 'durations', 'events', 'provenance', 'v', 'gait', 'settings', 'state', 'version', 'savedAt', 'ui']);
+  'creature', 'creatureFile', 'interpolation', 'poses', 'durations', 'events', 'provenance', 'v', 'gait', 'settings', 'state', 'version', 'savedAt', 'ui', 'id', 'title']);
 export const MORE_LINE = /^(…|\.\.\.) ?and \d+ more/;
 
 /** A rejected input's errors: a non-empty list of at most MAX_PROBLEMS_SHOWN + 1 one-line strings,
@@ -83,7 +83,8 @@ function namesAField(line: string, label: string): boolean {
   if (!line.startsWith(label)) return false;
   const rest = line.slice(label.length);
   if (/^(JSON|\(file\)): ./.test(rest)) return true;
-  if (/: unknown field$/.test(rest)) return true; // any name, including hostile ones
+  if (/: unknown field( \(did you mean "[^"]*"\?\))?$/.test(rest)) return true; // any name, including hostile ones
+  if (/^\[\d+\][.[:…]/.test(rest)) return true; // the file itself is an array: paths start at an index
   if (label && /^(damaged|too large|not a Windup link|version \d+|expected an object|cannot read|the saved session)/.test(rest)) return true; // the whole link or entry
   const m = /^([^.[:]+)([.[]|: .)/.exec(rest);
   return m !== null && TOP_FIELDS.has(m[1]);

@@ -40,19 +40,19 @@ function windup(args: string[], timeout: number) {
 }
 
 describe('known findings (issue 9), fixed on other branches', () => {
-  it.fails('timing-limit: simulation.dt 1e-12 is refused', () => {
+  it('timing-limit: simulation.dt 1e-12 is refused', () => {
     expect(creatureOf(0, 'creature', { kind: 'timing', which: 'dt', sel: 0, value: 1e-12 }).ok).toBe(false);
   });
 
-  it.fails('timing-limit: durations of 1e-12 s are refused', () => {
+  it('timing-limit: durations of 1e-12 s are refused', () => {
     expect(gaitOf(0, { kind: 'timing', which: 'all', sel: 0, value: 1e-12 }).ok).toBe(false);
   });
 
-  it.fails('size-limit: a link name of 201 characters is refused', () => {
+  it('size-limit: a link name of 201 characters is refused', () => {
     expect(creatureOf(0, 'creature', { kind: 'name', what: 'link', sel: 0, name: 'n'.repeat(201), keepInitial: true }).ok).toBe(false);
   });
 
-  it.fails('size-limit: a description of 100001 characters is refused', () => {
+  it('size-limit: a description of 100001 characters is refused', () => {
     const tree = structuredClone(PAIRS[0].creature);
     tree.description = 'x'.repeat(100_001);
     expect(parseCreatureText(JSON.stringify(tree)).ok).toBe(false);
@@ -67,27 +67,27 @@ describe('known findings (issue 9), fixed on other branches', () => {
     return () => parseGaitText(text, c.value);
   };
 
-  it.fails('depth-limit: a gait nested 1000 deep in its provenance is refused', () => {
+  it('depth-limit: a gait nested 1000 deep in its provenance is refused', () => {
     expect(nestedGait(1000)().ok).toBe(false);
   });
 
-  it.fails('stack-overflow: a gait nested 5000 deep in its provenance loads without a throw', () => {
+  it('stack-overflow: a gait nested 5000 deep in its provenance loads without a throw', () => {
     expect(nestedGait(5000)).not.toThrow();
   });
 
-  it.fails(`too-many-problems: 3000 copies of a link give at most ${MAX_PROBLEMS_SHOWN} + 1 lines`, () => {
+  it(`too-many-problems: 3000 copies of a link give at most ${MAX_PROBLEMS_SHOWN} + 1 lines`, () => {
     const r = creatureOf(0, 'creature', { kind: 'repeat', sel: 0, times: 3000 }); // sel 0: links[0]
     expect(r.ok).toBe(false);
     if (!r.ok) expect(r.errors.length).toBeLessThanOrEqual(MAX_PROBLEMS_SHOWN + 1);
   });
 
-  it.fails('error-format: an unknown field "x\\r\\ny" gives one-line errors', () => {
+  it('error-format: an unknown field "x\\r\\ny" gives one-line errors', () => {
     const r = creatureOf(0, 'creature', { kind: 'rename', sel: 0, name: 'x\r\ny' }); // `format` renamed
     expect(r.ok).toBe(false);
     if (!r.ok) for (const e of r.errors) expect(e).not.toMatch(/[\r\n]/);
   });
 
-  it.fails('round-trip: 1e400 in a gait provenance is refused or saved as it loaded (not as null)', () => {
+  it('round-trip: 1e400 in a gait provenance is refused or saved as it loaded (not as null)', () => {
     const m = mutated(1, 'gait');
     const text = m.gaitText.replace('"t0": 0.05', '"t0": 1e400');
     expect(text).not.toBe(m.gaitText);
@@ -98,7 +98,7 @@ describe('known findings (issue 9), fixed on other branches', () => {
     expect(back.ok && deepEqual(back.value, g.value)).toBe(true);
   });
 
-  it.fails('names-not-data: joint A1 named __proto__ (no initial angle) runs as A1 does', () => {
+  it('names-not-data: joint A1 named __proto__ (no initial angle) runs as A1 does', () => {
     const run = (name: string) => {
       const m = mutated(0, 'creature', joint(0, name, false));
       const c = parseCreatureText(m.creatureText), g = c.ok ? parseGaitText(m.gaitText, c.value) : undefined;

@@ -6,17 +6,9 @@
 import type { Figures, Kind, Violation } from './checks.ts';
 
 export const KNOWN_KINDS: readonly Kind[] = [
-  'timing-limit', // src/formats: dt ≥ MIN_DT, durations ≥ MIN_DURATION and ≥ dt (finding 1)
   'cli-hang', // src/cli + src/formats: --dt 1e-12 runs for ever, /dev/zero is read without end (findings 1, 5)
-  'size-limit', // src/formats: names ≤ MAX_NAME_LENGTH, strings, links, contacts, poses (Build: limits)
-  'depth-limit', // src/formats: nesting ≤ MAX_JSON_DEPTH (finding 3)
-  'stack-overflow', // src/formats: structuredClone of a 5000-deep provenance (finding 3)
-  'too-many-problems', // src/formats: the first MAX_PROBLEMS_SHOWN, then "… and K more" (finding 3)
-  'names-not-data', // src/sim: `jointDeg?.[name]` finds Object.prototype for __proto__ / constructor (finding 7)
   'cli-output', // src/cli: `work[j.name] = …` drops a joint named __proto__ (finding 7)
   'control-chars', // src/cli: names, paths and flags reach stderr unescaped (finding 8)
-  'error-format', // src/formats: a field named "x\r\ny" gives a two-line error (not in the issue; see docs/reliability.md)
-  'round-trip', // src/formats: 1e400 in provenance loads as Infinity and saves as null (not in the issue; see docs/reliability.md)
 ];
 
 const ALL: readonly Kind[] = ['throw', 'stack-overflow', 'error-format', 'too-many-problems', 'timing-limit', 'size-limit', 'depth-limit',
