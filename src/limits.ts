@@ -58,3 +58,15 @@ export const MAX_UNDO_BYTES = 32 * 1024 * 1024;
 /** Autosave: sessions kept (the newest first), and bytes of one saved session. */
 export const MAX_SAVED_SESSIONS = 5;
 export const MAX_SESSION_BYTES = 4 * 1024 * 1024;
+
+/** CLI counts (issue 9): ceilings far above any real run, so a typo cannot ask for a year of work.
+ *  Search trials (synth --random/--trials, experiment --trials), runs and restarts, values of a
+ *  sweep or bifurcation, control cycles of a Poincaré section, samples between rows, seeds. */
+export const MAX_CLI_TRIALS = 1_000_000;
+export const MAX_CLI_RUNS = 1000;
+export const MAX_SWEEP_VALUES = 10_000;
+export const MAX_SECTION_CYCLES = 10_000;
+export const MAX_SEED = 0xffff_ffff;
+/** Points of one analysis chart and rows of its CSV (phase samples, bifurcation samples): both are
+ *  built in memory, so this keeps them far below a string's maximum length. */
+export const MAX_CHART_POINTS = 1_000_000;

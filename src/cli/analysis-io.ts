@@ -1,9 +1,9 @@
-// Shared plumbing of the analysis commands: load the creature and gait, make the output folder,
-// write CSV rows with round-trip numbers.
-import { mkdirSync, writeFileSync } from 'node:fs';
+// Shared plumbing of the analysis commands: load the creature and gait, name the outputs in the
+// --out folder (default the current directory), and write them all or none (safe-write.ts).
 import path from 'node:path';
 import type { Files } from '../analysis/parameter-path.ts';
-import { UserError } from './errors.ts';
+import { csvTable } from '../formats/csv.ts';
+import { writeFilesSafe, type OutputFile } from './safe-write.ts';
 import { loadCreature, loadGait } from './simulate.ts';
 
 export function loadFiles(creatureFile: string, gaitFile: string): Files {
@@ -11,20 +11,25 @@ export function loadFiles(creatureFile: string, gaitFile: string): Files {
   return { creature, gait: loadGait(gaitFile, creature, '--gait') };
 }
 
-export function outputDir(dir: string): string {
-  try {
-    mkdirSync(dir, { recursive: true });
-  } catch (e) {
-    throw new UserError(`--out: cannot create "${dir}" (${(e as NodeJS.ErrnoException).code ?? String(e)})`);
-  }
-  return dir;
+/** Where a command writes when --out is not given: the folder it is run from. */
+export const DEFAULT_OUT_DIR = '.';
+
+/** The --out folder; it is made (with its parents) when the files are written. */
+export function outputDir(dir: string | undefined): string {
+  return dir ?? DEFAULT_OUT_DIR;
 }
 
-export function writeCsv(file: string, header: string[], rows: (string | number | null)[][]): void {
-  const cell = (v: string | number | null) => (v === null ? '' : typeof v === 'number' ? String(v) : /[",\n]/.test(v) ? `"${v.replace(/"/g, '""')}"` : v);
-  writeFileSync(file, [header.join(','), ...rows.map((r) => r.map(cell).join(','))].join('\n') + '\n');
+/** A CSV file's text: RFC 4180 fields (names are data: "knee, left" stays one column). */
+export function csvText(header: readonly string[], rows: readonly (readonly (string | number | null)[])[]): string {
+  return csvTable(header, rows);
 }
 
 export function outPath(dir: string, name: string): string {
   return path.join(dir, name);
+}
+
+/** Writes a command's outputs as one transaction; returns their paths for the summary. */
+export function writeOutputs(files: readonly OutputFile[]): string[] {
+  writeFilesSafe(files);
+  return files.map((f) => f.path);
 }

@@ -1,6 +1,5 @@
 // `windup sweep | phase | period | bifurcation`: the analysis views of the paper's §4–5 on the
 // command line, each writing CSV and an SVG chart and printing a JSON summary.
-import { writeFileSync } from 'node:fs';
 import type { BifurcationColumn } from '../analysis/bifurcation.ts';
 import type { AnalysisJob, AnalysisResult } from '../analysis/analysis-job.ts';
 import { inlineAnalysis } from '../analysis/analysis-pools.ts';
@@ -16,17 +15,18 @@ import { variableReader, variableUnit } from '../analysis/variables.ts';
 import { lineChartSvg } from '../charts/line-chart-svg.ts';
 import { scatterSvg, type PointSet } from '../charts/scatter-svg.ts';
 import { compile, compileGait } from '../sim/index.ts';
-import { loadFiles, outPath, outputDir, writeCsv } from './analysis-io.ts';
-import { parseFlags, positiveInteger, positiveNumber } from './args.ts';
+import { checkPoints, checkRangeSteps, cycleSeconds } from './analysis-limits.ts';
+import { MAX_CHART_POINTS, MAX_DT, MAX_SECTION_CYCLES, MAX_SWEEP_VALUES, MAX_TRIAL_SECONDS, MAX_TRIAL_STEPS, MIN_DT } from '../limits.ts';
+import { csvText, loadFiles, outPath, outputDir, writeOutputs } from './analysis-io.ts';
+import { checkTrialSteps, dtFlag, integerIn, parseFlags, trialSecondsFlag, workersFlag } from './args.ts';
 import { UserError } from './errors.ts';
 import { progressLine } from './progress.ts';
 
 const COMMON = { creature: { required: true, value: 'FILE' }, gait: { required: true, value: 'FILE' }, out: { value: 'DIR' }, dt: { value: 'S' } };
 
 /** Runs the values of an analysis job in worker_threads (--workers 0: in this thread). */
-async function runValues(job: AnalysisJob, values: number[], workersFlag: string | undefined, label: string): Promise<AnalysisResult[]> {
-  const workers = workersFlag === undefined ? undefined : Number(workersFlag);
-  if (workers !== undefined && !(Number.isInteger(workers) && workers >= 0)) throw new UserError('--workers: must be an integer ≥ 0');
+async function runValues(job: AnalysisJob, values: number[], workersText: string | undefined, label: string): Promise<AnalysisResult[]> {
+  const workers = workersText === undefined ? undefined : workersFlag(workersText);
   const pool = workers === 0 ? inlineAnalysis(job) : createNodeAnalysisPool(job, workers);
   const progress = progressLine(process.stderr);
   try {
@@ -36,6 +36,12 @@ async function runValues(job: AnalysisJob, values: number[], workersFlag: string
   } finally {
     await pool.close();
   }
+}
+
+function numberInRange(flag: string, text: string, min: number, max: number): number {
+  const x = number(flag, text);
+  if (!(x >= min && x <= max)) throw new UserError(`--${flag}: must be in [${min}, ${max}] (got ${text})`);
+  return x;
 }
 
 function number(flag: string, text: string): number {
@@ -61,7 +67,9 @@ PATH as in docs/analysis.md, e.g. joints.*.passive.kd, joints.B1.passive.kp, lin
 --members M (≤ ${MAX_SWEEP_MEMBERS}, default 0): also M perturbed starts per value (joints ±0.5°, forward velocity ±0.01 m/s, seed 1);
 the chart then shows their mean with the min–max band, normalised to the nominal value's ensemble mean, and omits a value
 where more than half the members fell or failed.
-Writes sweep.csv, sweep.svg (speed, effort and work share normalised to the nominal value) and prints a summary.`;
+Writes sweep.csv, sweep.svg (speed, effort and work share normalised to the nominal value) in --out DIR (default: the current
+directory; both files or neither) and prints a summary. Defaults: steps 16, duration 4 s (≤ ${MAX_TRIAL_SECONDS}), the creature's dt
+(in [${MIN_DT}, ${MAX_DT}]), one worker per core (--workers 0: this thread). Limits: steps ≤ ${MAX_SWEEP_VALUES}, ${MAX_TRIAL_STEPS} steps per trial.`;
 
 const BAND_COLUMNS = (name: string) => ['mean', 'se', 'min', 'max'].map((k) => `${name}.${k}`);
 const bandCells = (b: Band | undefined) => (b ? [b.mean, b.se, b.min, b.max] : [null, null, null, null]);
@@ -86,21 +94,23 @@ export async function sweepCommand(argv: readonly string[]): Promise<string> {
     steps: { value: 'N' }, share: { value: 'J1,J2' }, duration: { value: 'S' }, workers: { value: 'W' }, members: { value: 'M' } });
   const files = loadFiles(f.creature, f.gait);
   checkPath(files, f.param);
-  const values = linspace(number('from', f.from), number('to', f.to), f.steps ? positiveInteger('steps', f.steps) : 16);
+  const from = number('from', f.from), to = number('to', f.to);
+  const values = linspace(from, to, f.steps ? integerIn('steps', f.steps, 1, MAX_SWEEP_VALUES) : 16);
   const shareOf = f.share ? f.share.split(',') : undefined;
   for (const j of shareOf ?? []) if (!files.creature.joints.some((x) => x.name === j)) throw new UserError(`--share: no joint named "${j}"`);
   const members = f.members ? Number(f.members) : 0;
   if (!(Number.isInteger(members) && members >= 0 && members <= MAX_SWEEP_MEMBERS)) throw new UserError(`--members: must be an integer in 0…${MAX_SWEEP_MEMBERS}`);
-  const options = { duration: f.duration ? positiveNumber('duration', f.duration, 3600) : 4, dt: f.dt ? positiveNumber('dt', f.dt, 0.01) : undefined, shareOf, members };
+  const options = { duration: f.duration ? trialSecondsFlag('duration', f.duration) : 4, dt: f.dt ? dtFlag(f.dt) : undefined, shareOf, members };
+  checkRangeSteps(files, () => options.duration, options.dt, '--duration with --dt', f.param, [from, to]);
   const nominalValue = checkPath(files, f.param);
   const nominal = sweepRow(files, f.param, nominalValue, options);
   const rows = (await runValues({ kind: 'sweep', files, path: f.param, options }, values, f.workers, 'sweep')) as SweepRow[];
   const r = normaliseSweep(files, f.param, nominal, rows, options);
-  const dir = outputDir(f.out ?? 'docs/analysis');
+  const dir = outputDir(f.out);
   const joints = files.creature.joints.map((j) => j.name);
   const bands = ['speed', 'effort', 'share', 'speedN', 'effortN', 'shareN'] as const;
   const ensembleHead = members > 0 ? ['members', 'up', 'fell', 'failed', ...bands.flatMap(BAND_COLUMNS)] : [];
-  writeCsv(outPath(dir, 'sweep.csv'), ['value', 'status', 'distance', 'speed', 'effort', 'share', 'speedN', 'effortN', 'shareN', ...joints.map((j) => `work.${j}`), ...ensembleHead, 'reason'],
+  const csv = csvText(['value', 'status', 'distance', 'speed', 'effort', 'share', 'speedN', 'effortN', 'shareN', ...joints.map((j) => `work.${j}`), ...ensembleHead, 'reason'],
     r.rows.map((x) => [x.value, x.status, x.distance, x.speed, x.effort, x.share, x.speedN, x.effortN, x.shareN, ...joints.map((j) => x.work[j] ?? null),
       ...(members > 0 ? [x.ensemble?.members ?? null, x.ensemble?.up ?? null, x.ensemble?.fell ?? null, x.ensemble?.failed ?? null, ...bands.flatMap((b) => bandCells(x.ensemble?.[b]))] : []),
       x.reason]));
@@ -111,17 +121,19 @@ export async function sweepCommand(argv: readonly string[]): Promise<string> {
   const svg = lineChartSvg({ title: `${files.creature.name}: ${f.param} from ${values[0]} to ${values[values.length - 1]} (normalised to the nominal ${r.nominalValue})`,
     xLabel: `${f.param}${lostNote}`, yLabel: members > 0 ? `relative to the nominal design (${members} perturbed starts)` : 'relative to the nominal design',
     yZero: true, series: sweepSeries(r, r.shareOf.join(', ') || '—') });
-  writeFileSync(outPath(dir, 'sweep.svg'), svg);
+  const written = writeOutputs([{ path: outPath(dir, 'sweep.csv'), data: csv }, { path: outPath(dir, 'sweep.svg'), data: svg }]);
   return JSON.stringify({ param: f.param, nominalValue: r.nominalValue, nominal: { speed: r.nominal.speed, effort: r.nominal.effort, share: r.nominal.share,
     ...(r.nominal.ensemble ? { ensemble: r.nominal.ensemble } : {}) },
     shareOf: r.shareOf, values: r.rows.length, ok: r.rows.filter((x) => x.status === 'ok').length, fell: r.rows.filter((x) => x.status === 'fell').map((x) => x.value),
     failed: r.rows.filter((x) => x.status === 'failed').map((x) => x.value), invalid: r.rows.filter((x) => x.status === 'invalid').map((x) => x.value),
     ...(members > 0 ? { members, mostFell: lost.map((x) => x.value) } : {}),
-    files: [outPath(dir, 'sweep.csv'), outPath(dir, 'sweep.svg')] });
+    files: written });
 }
 
 export const PHASE_USAGE = `usage: windup phase --creature FILE --gait FILE [--x VAR] [--y VAR] [--duration S] [--transient S] [--every K] [--dt S] [--out DIR]
-VAR: <link>.x|y|angle, <joint>.angle|rate|torque|target, root.x|y|angle|vx|vy|omega, com.x|y. Default x root.angle, y root.y.`;
+VAR: <link>.x|y|angle, <joint>.angle|rate|torque|target, root.x|y|angle|vx|vy|omega, com.x|y. Default x root.angle, y root.y,
+duration 20 s, transient 5 s, every 20 steps. Writes phase.csv and phase.svg in --out DIR (default: the current directory).
+Limits: ${MAX_TRIAL_STEPS} steps, ${MAX_CHART_POINTS} samples.`;
 
 export function phaseCommand(argv: readonly string[]): string {
   const f = parseFlags(argv, { ...COMMON, x: { value: 'VAR' }, y: { value: 'VAR' }, duration: { value: 'S' }, transient: { value: 'S' }, every: { value: 'K' } });
@@ -129,33 +141,40 @@ export function phaseCommand(argv: readonly string[]): string {
   const xv = f.x ?? 'root.angle', yv = f.y ?? 'root.y';
   checkVariable(files, xv, 'x');
   checkVariable(files, yv, 'y');
-  const p = phaseTrace(files, xv, yv, { duration: f.duration ? positiveNumber('duration', f.duration, 36000) : 20,
-    transient: f.transient ? number('transient', f.transient) : 5, every: f.every ? positiveInteger('every', f.every) : 20, dt: f.dt ? positiveNumber('dt', f.dt, 0.01) : undefined });
-  const dir = outputDir(f.out ?? 'docs/analysis');
-  writeCsv(outPath(dir, 'phase.csv'), ['t', xv, yv, 'transient'], p.t.map((t, i) => [t, p.x[i], p.y[i], i < p.transientEnd ? 1 : 0]));
+  const duration = f.duration ? trialSecondsFlag('duration', f.duration) : 20;
+  const every = f.every ? integerIn('every', f.every, 1, MAX_TRIAL_STEPS) : 20;
+  const dt = f.dt ? dtFlag(f.dt) : undefined;
+  checkRangeSteps(files, () => duration, dt, '--duration with --dt');
+  checkPoints(Math.round(duration / (dt ?? files.creature.simulation.dt)) / every + 1, '--duration, --dt and --every');
+  const p = phaseTrace(files, xv, yv, { duration, transient: f.transient ? numberInRange('transient', f.transient, 0, duration) : 5, every, dt });
+  const dir = outputDir(f.out);
+  const csv = csvText(['t', xv, yv, 'transient'], p.t.map((t, i) => [t, p.x[i], p.y[i], i < p.transientEnd ? 1 : 0]));
   const cut = p.transientEnd;
   const sets: PointSet[] = [
     { label: 'transient', x: p.x.slice(0, cut + 1), y: p.y.slice(0, cut + 1), connect: true, opacity: 0.25, colour: '#7f8c8d' },
     { label: 'settled', x: p.x.slice(cut), y: p.y.slice(cut), connect: true, opacity: 0.9, colour: '#3f6fb5' },
   ];
-  writeFileSync(outPath(dir, 'phase.svg'), scatterSvg({ title: `${files.creature.name}: ${yv} against ${xv}`, xLabel: `${xv} (${variableUnit(xv)})`, yLabel: `${yv} (${variableUnit(yv)})`, sets }));
+  const svg = scatterSvg({ title: `${files.creature.name}: ${yv} against ${xv}`, xLabel: `${xv} (${variableUnit(xv)})`, yLabel: `${yv} (${variableUnit(yv)})`, sets });
+  const written = writeOutputs([{ path: outPath(dir, 'phase.csv'), data: csv }, { path: outPath(dir, 'phase.svg'), data: svg }]);
   return JSON.stringify({ x: xv, y: yv, samples: p.t.length, transientEnd: p.transientEnd, failed: p.failed, reason: p.reason,
-    files: [outPath(dir, 'phase.csv'), outPath(dir, 'phase.svg')] });
+    files: written });
 }
 
 export const PERIOD_USAGE = `usage: windup period --creature FILE --gait FILE [--cycles N] [--transient N] [--var VAR] [--dt S] [--out DIR]
 Samples the state once per control cycle (a Poincaré section), reports the period (1, 2, 4, … or null: no period found),
-an estimate of the largest Lyapunov exponent, and writes the return map of VAR (default root.y).`;
+an estimate of the largest Lyapunov exponent, and writes period.csv and return-map.svg (the return map of VAR, default root.y)
+in --out DIR (default: the current directory). Defaults: cycles 200 (2–${MAX_SECTION_CYCLES}), transient half of them.`;
 
 export function periodCommand(argv: readonly string[]): string {
   const f = parseFlags(argv, { ...COMMON, cycles: { value: 'N' }, transient: { value: 'N' }, var: { value: 'VAR' } });
   const files = loadFiles(f.creature, f.gait);
   const v = f.var ?? 'root.y';
   checkVariable(files, v, 'var');
-  const cycles = f.cycles ? positiveInteger('cycles', f.cycles) : 200;
-  const transient = f.transient ? positiveInteger('transient', f.transient) : Math.floor(cycles / 2);
+  const cycles = f.cycles ? integerIn('cycles', f.cycles, 2, MAX_SECTION_CYCLES) : 200;
+  const transient = f.transient ? integerIn('transient', f.transient, 1, MAX_SECTION_CYCLES) : Math.floor(cycles / 2);
   if (transient >= cycles) throw new UserError('--transient: must be fewer than --cycles');
-  const dt = f.dt ? positiveNumber('dt', f.dt, 0.01) : undefined;
+  const dt = f.dt ? dtFlag(f.dt) : undefined;
+  checkRangeSteps(files, (x) => cycles * cycleSeconds(x), dt, '--cycles with --dt');
   const m = compile(files.creature);
   const ctrl = compileGait(m, files.gait);
   const reader = variableReader(m, v);
@@ -166,18 +185,20 @@ export function periodCommand(argv: readonly string[]): string {
   const lyap = largestLyapunov(m, ctrl, Math.min(100, cycles - transient), transient, { dt });
   const xs = sec.values.slice(transient).map((x) => x[0]);
   const map = returnMap(xs);
-  const dir = outputDir(f.out ?? 'docs/analysis');
-  writeCsv(outPath(dir, 'period.csv'), ['cycle', 't', v], sec.values.map((x, k) => [k, sec.times[k], x[0]]));
-  writeFileSync(outPath(dir, 'return-map.svg'), scatterSvg({ title: `${files.creature.name}: return map of ${v} (cycles ${transient}–${cycles})`,
-    xLabel: `${v} at cycle k (${variableUnit(v)})`, yLabel: `${v} at cycle k + 1 (${variableUnit(v)})`, sets: [{ label: v, x: map.x, y: map.y, radius: 2.5 }] }));
+  const dir = outputDir(f.out);
+  const csv = csvText(['cycle', 't', v], sec.values.map((x, k) => [k, sec.times[k], x[0]]));
+  const svg = scatterSvg({ title: `${files.creature.name}: return map of ${v} (cycles ${transient}–${cycles})`,
+    xLabel: `${v} at cycle k (${variableUnit(v)})`, yLabel: `${v} at cycle k + 1 (${variableUnit(v)})`, sets: [{ label: v, x: map.x, y: map.y, radius: 2.5 }] });
+  const written = writeOutputs([{ path: outPath(dir, 'period.csv'), data: csv }, { path: outPath(dir, 'return-map.svg'), data: svg }]);
   return JSON.stringify({ period: period.period, cycles, transient, variable: v, failed: sec.failed, reason: sec.reason,
     lyapunov: { perSecond: lyap.perSecond, perCycle: lyap.perCycle, cycles: lyap.cycles }, spread: xs.length ? Math.max(...xs) - Math.min(...xs) : null,
-    files: [outPath(dir, 'period.csv'), outPath(dir, 'return-map.svg')] });
+    files: written });
 }
 
 export const BIFURCATION_USAGE = `usage: windup bifurcation --creature FILE --gait FILE --param PATH --from A --to B [--steps N] [--cycles N] [--transient N] [--var VAR] [--dt S] [--workers W] [--out DIR]
 PATH: a gait parameter such as durations[1] (one transition time) or period (all durations scaled). Writes bifurcation.csv and bifurcation.svg
-(the Poincaré samples of VAR, default root.y, against the parameter, coloured by the detected period).`;
+(the Poincaré samples of VAR, default root.y, against the parameter, coloured by the detected period) in --out DIR (default: the current
+directory). Defaults: steps 100 (≤ ${MAX_SWEEP_VALUES}), cycles 150, transient 100, one worker per core (--workers 0: this thread).`;
 
 export async function bifurcationCommand(argv: readonly string[]): Promise<string> {
   const f = parseFlags(argv, { ...COMMON, param: { required: true, value: 'PATH' }, from: { required: true, value: 'A' }, to: { required: true, value: 'B' },
@@ -186,14 +207,17 @@ export async function bifurcationCommand(argv: readonly string[]): Promise<strin
   checkPath(files, f.param);
   const v = f.var ?? 'root.y';
   checkVariable(files, v, 'var');
-  const cycles = f.cycles ? positiveInteger('cycles', f.cycles) : 150;
-  const transient = f.transient ? positiveInteger('transient', f.transient) : 100;
+  const cycles = f.cycles ? integerIn('cycles', f.cycles, 2, MAX_SECTION_CYCLES) : 150;
+  const transient = f.transient ? integerIn('transient', f.transient, 1, MAX_SECTION_CYCLES) : 100;
   if (transient >= cycles) throw new UserError('--transient: must be fewer than --cycles');
-  const values = linspace(number('from', f.from), number('to', f.to), f.steps ? positiveInteger('steps', f.steps) : 100);
-  const options = { cycles, transient, variable: v, dt: f.dt ? positiveNumber('dt', f.dt, 0.01) : undefined };
+  const from = number('from', f.from), to = number('to', f.to);
+  const values = linspace(from, to, f.steps ? integerIn('steps', f.steps, 1, MAX_SWEEP_VALUES) : 100);
+  const options = { cycles, transient, variable: v, dt: f.dt ? dtFlag(f.dt) : undefined };
+  checkRangeSteps(files, (x) => cycles * cycleSeconds(x), options.dt, '--cycles with --dt', f.param, [from, to]);
+  checkPoints(values.length * (cycles - transient + 1), '--steps, --cycles and --transient');
   const cols = (await runValues({ kind: 'bifurcation', files, path: f.param, options }, values, f.workers, 'bifurcation')) as BifurcationColumn[];
-  const dir = outputDir(f.out ?? 'docs/analysis');
-  writeCsv(outPath(dir, 'bifurcation.csv'), ['value', 'status', 'period', 'cycle', v],
+  const dir = outputDir(f.out);
+  const csv = csvText(['value', 'status', 'period', 'cycle', v],
     cols.flatMap((c) => (c.samples.length ? c.samples.map((s, k) => [c.value, c.status, c.period, transient + k, s]) : [[c.value, c.status, c.period, null, null]])));
   const groups = new Map<string, { x: number[]; y: number[] }>();
   for (const c of cols) {
@@ -207,8 +231,9 @@ export async function bifurcationCommand(argv: readonly string[]): Promise<strin
   }
   const order = (k: string) => (k.startsWith('period') ? Number(k.slice(7)) : 1000);
   const sets: PointSet[] = [...groups.entries()].sort((a, b) => order(a[0]) - order(b[0])).map(([label, g]) => ({ label, x: g.x, y: g.y, radius: 1.2 }));
-  writeFileSync(outPath(dir, 'bifurcation.svg'), scatterSvg({ title: `${files.creature.name}: bifurcation diagram over ${f.param}`, xLabel: `${f.param} (s)`,
-    yLabel: `${v} once per cycle (${variableUnit(v)})`, sets }));
+  const svg = scatterSvg({ title: `${files.creature.name}: bifurcation diagram over ${f.param}`, xLabel: `${f.param} (s)`,
+    yLabel: `${v} once per cycle (${variableUnit(v)})`, sets });
+  const written = writeOutputs([{ path: outPath(dir, 'bifurcation.csv'), data: csv }, { path: outPath(dir, 'bifurcation.svg'), data: svg }]);
   const periods = cols.map((c) => ({ value: c.value, period: c.period, status: c.status }));
-  return JSON.stringify({ param: f.param, variable: v, values: cols.length, cycles, transient, periods, files: [outPath(dir, 'bifurcation.csv'), outPath(dir, 'bifurcation.svg')] });
+  return JSON.stringify({ param: f.param, variable: v, values: cols.length, cycles, transient, periods, files: written });
 }

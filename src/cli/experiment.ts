@@ -1,7 +1,6 @@
 // `windup experiment fig6|fig7`: the paper's synthesis experiments on the bounder, in
 // worker_threads; writes <DIR>/<name>.csv (every trial of every run), <name>.svg (median and
 // interquartile band of the improvement across runs, one line per optimiser) and <name>.json.
-import { mkdirSync, writeFileSync } from 'node:fs';
 import { APP_VERSION } from '../version.ts';
 import path from 'node:path';
 import { bandAcrossRuns } from '../charts/quantiles.ts';
@@ -10,15 +9,19 @@ import { experimentSettings, experimentSpec, runExperiment, type ExperimentResul
 import { DEFAULT_ENSEMBLE, MAX_MEMBERS } from '../search/evaluation.ts';
 import { createInlineEvaluator, type Evaluator } from '../search/evaluator.ts';
 import { createNodePool } from '../search/node-pool.ts';
-import { parseFlags, positiveInteger, positiveNumber } from './args.ts';
+import { csvRow } from '../formats/csv.ts';
+import { MAX_CLI_RUNS, MAX_CLI_TRIALS, MAX_SEED } from '../limits.ts';
+import { checkTrialSteps, dtFlag, integerIn, parseFlags, workersFlag } from './args.ts';
 import { UserError } from './errors.ts';
+import { writeFilesSafe } from './safe-write.ts';
+import { shippedCreaturePath } from './shipped.ts';
 import { loadCreature } from './simulate.ts';
 import { progressLine } from './progress.ts';
 import { TRANSITIONS_USAGE, transitionsCommand } from './experiment-transitions.ts';
 
 export const EXPERIMENT_USAGE = `usage: windup experiment fig6|fig7 [--out DIR] [--workers W] [--seed N] [--dt S] [--extras on|off] [--runs R] [--trials N] [--creature FILE]
          [--objective single|ensemble] [--ensemble M]
-Defaults: --out docs/experiments, one worker per core, seed 1, the creature's dt (1e-4 s; each run's final best is re-scored at dt/4
+Defaults: --out . (the current directory; the CSV, SVG and JSON are written all or none), one worker per core, seed 1, the creature's dt (1e-4 s; each run's final best is re-scored at dt/4
 and the agreement reported), the optimisers beyond the paper as extra lines, the paper's runs and trials
 (fig6: 6 × 500, fig7: 12 × 500), the bounder, objective single (the paper's one nominal trial; ensemble: the mean
 over M = ${DEFAULT_ENSEMBLE.members} perturbed starts with racing, as synth's default).
@@ -35,19 +38,20 @@ export async function experimentCommand(argv: readonly string[]): Promise<string
   if (f.objective && f.objective !== 'single' && f.objective !== 'ensemble') throw new UserError(`--objective: must be single or ensemble (got "${f.objective}")`);
   const objective = f.objective === 'ensemble' ? 'ensemble' : 'single';
   if (f.ensemble && objective !== 'ensemble') throw new UserError('--ensemble: needs --objective ensemble');
-  const members = f.ensemble ? positiveInteger('ensemble', f.ensemble) : DEFAULT_ENSEMBLE.members;
-  if (members > MAX_MEMBERS) throw new UserError(`--ensemble: must be at most ${MAX_MEMBERS} (got ${members})`);
+  const members = f.ensemble ? integerIn('ensemble', f.ensemble, 1, MAX_MEMBERS) : DEFAULT_ENSEMBLE.members;
   if (f.extras && f.extras !== 'on' && f.extras !== 'off') throw new UserError(`--extras: must be on or off (got "${f.extras}")`);
-  const creature = loadCreature(f.creature ?? 'public/creatures/bounder.json', '--creature');
-  const seed = f.seed ? positiveInteger('seed', f.seed) : 1;
-  const dt = f.dt ? positiveNumber('dt', f.dt, 0.01) : creature.simulation.dt; // the accurate step (docs/physics.md), not a faster one
+  const seed = f.seed ? integerIn('seed', f.seed, 1, MAX_SEED) : 1;
+  const dtFlagValue = f.dt ? dtFlag(f.dt) : undefined;
+  const workers = f.workers ? workersFlag(f.workers) : undefined;
   const spec = experimentSpec(name, f.extras !== 'off');
-  if (f.runs) spec.runs = positiveInteger('runs', f.runs);
-  if (f.trials) spec.trials = positiveInteger('trials', f.trials);
+  if (f.runs) spec.runs = integerIn('runs', f.runs, 1, MAX_CLI_RUNS);
+  if (f.trials) spec.trials = integerIn('trials', f.trials, 1, MAX_CLI_TRIALS);
+  const creature = loadCreature(f.creature ?? shippedCreaturePath('bounder')!, '--creature');
+  const dt = dtFlagValue ?? creature.simulation.dt; // the accurate step (docs/physics.md), not a faster one
   const settings = experimentSettings(creature, seed, dt, objective, members);
+  // Each run's best is re-scored at dt/4: that trial too must stay within the step ceiling.
+  checkTrialSteps(settings.trial.duration ?? 4, dt, f.dt ? '--dt' : '--creature (its simulation.dt)', 4);
   const job = { creature, space: settings.space, trial: settings.trial };
-  const workers = f.workers ? Number(f.workers) : undefined;
-  if (workers !== undefined && !(Number.isInteger(workers) && workers >= 0)) throw new UserError('--workers: must be an integer ≥ 0');
   const ev: Evaluator = workers === 0 ? createInlineEvaluator(job) : createNodePool(job, workers ? { workers } : {});
   const progress = progressLine(process.stderr);
   let result: ExperimentResult;
@@ -57,12 +61,7 @@ export async function experimentCommand(argv: readonly string[]): Promise<string
   } finally {
     await ev.close();
   }
-  const dir = f.out ?? 'docs/experiments';
-  try {
-    mkdirSync(dir, { recursive: true });
-  } catch (e) {
-    throw new UserError(`--out: cannot create "${dir}" (${(e as NodeJS.ErrnoException).code ?? String(e)})`);
-  }
+  const dir = f.out ?? '.';
   const files = writeExperiment(dir, result, creature.name, seed);
   return JSON.stringify({ experiment: name, creature: creature.name, seconds: +result.seconds.toFixed(2), trials: result.trials,
     trialsPerSecond: +(result.trials / result.seconds).toFixed(1), workers: ev.workers, objective, members: objective === 'ensemble' ? members : 1,
@@ -87,12 +86,12 @@ function finalTable(r: ExperimentResult) {
 
 function writeExperiment(dir: string, r: ExperimentResult, creatureName: string, seed: number): string[] {
   const name = r.spec.name;
-  const rows = ['line,strategy,changes,run,trial,score,best,improvement'];
+  const rows = [csvRow(['line', 'strategy', 'changes', 'run', 'trial', 'score', 'best', 'improvement'])];
   for (const { line, run, result } of r.runs) {
-    result.history.forEach((h, t) => rows.push([JSON.stringify(line.label), line.strategy, line.changes, run, t + 1, h.score, h.best, h.best - r.starts[run]].join(',')));
+    result.history.forEach((h, t) => rows.push(csvRow([line.label, line.strategy, line.changes, run, t + 1, h.score, h.best, h.best - r.starts[run]])));
   }
   const csv = path.join(dir, `${name}.csv`), svg = path.join(dir, `${name}.svg`), json = path.join(dir, `${name}.json`);
-  writeFileSync(csv, rows.join('\n') + '\n');
+  const csvData = rows.join('\n') + '\n';
   const series: Series[] = r.spec.lines.map((line) => {
     const [lower, median, upper] = bandAcrossRuns(improvements(r, line.label));
     return { label: `${line.label}${line.paper ? '' : ' (beyond the paper)'}`, x: median.map((_, t) => t + 1), median, lower, upper,
@@ -101,8 +100,10 @@ function writeExperiment(dir: string, r: ExperimentResult, creatureName: string,
   const title = name === 'fig6'
     ? `Fig. 6: step-size strategies, ${creatureName}, ${r.spec.runs} runs × ${r.spec.trials} trials (median, quartiles)`
     : `Fig. 7: single vs multiple changes, ${creatureName}, ${r.spec.runs} runs × ${r.spec.trials} trials (median, quartiles)`;
-  writeFileSync(svg, lineChartSvg({ title, xLabel: 'trial', yLabel: 'improvement in distance in 4 s (m)', series }));
-  writeFileSync(json, JSON.stringify({ experiment: name, creature: creatureName, seed, appVersion: APP_VERSION, runs: r.spec.runs, trials: r.spec.trials,
-    seconds: r.seconds, objective: r.objective, dtCheck: r.dtCheck, starts: r.starts, final: finalTable(r) }, null, 2) + '\n');
+  const svgData = lineChartSvg({ title, xLabel: 'trial', yLabel: 'improvement in distance in 4 s (m)', series });
+  const jsonData = JSON.stringify({ experiment: name, creature: creatureName, seed, appVersion: APP_VERSION, runs: r.spec.runs, trials: r.spec.trials,
+    seconds: r.seconds, objective: r.objective, dtCheck: r.dtCheck, starts: r.starts, final: finalTable(r) }, null, 2) + '\n';
+  // All three or none: a failed write leaves a previous run's outputs as they were.
+  writeFilesSafe([{ path: csv, data: csvData }, { path: svg, data: svgData }, { path: json, data: jsonData }]);
   return [csv, svg, json];
 }

@@ -1,19 +1,23 @@
 // `windup simulate`: one trial of a gait on a creature, scored like the app scores it, printed as
 // one line of JSON; optionally the trace CSV of DESIGN §4.
-import { readFileSync, writeFileSync } from 'node:fs';
 import { parseCreatureText, parseGaitText, type CreatureFile, type GaitFile, type Result } from '../formats/index.ts';
 import { compile, compileGait, runTrial, JOINT_ACTUATED, type Model, type State } from '../sim/index.ts';
-import { parseFlags, positiveInteger, positiveNumber, type FlagSpecs } from './args.ts';
+import { MAX_DT, MAX_TRACE_ROWS, MAX_TRIAL_SECONDS, MAX_TRIAL_STEPS, MIN_DT, MIN_DURATION } from '../limits.ts';
+import { csvRow } from '../formats/csv.ts';
+import { checkTrialSteps, dtFlag, integerIn, parseFlags, trialSecondsFlag, type FlagSpecs } from './args.ts';
 import { UserError } from './errors.ts';
+import { readInputText } from './read-input.ts';
+import { RowWriter } from './safe-write.ts';
 
 export const SIMULATE_USAGE = `usage: windup simulate --creature FILE --gait FILE [--duration S] [--dt S] [--trace FILE.csv] [--trace-every K]
 
   --creature FILE    creature file (windup-creature/1)
   --gait FILE        gait file (windup-gait/1, or /2 with events), validated against the creature
-  --duration S       trial length in seconds, > 0 and ≤ 3600 (default 4)
-  --dt S             time step in seconds, > 0 and ≤ 0.01 (default: the creature's simulation.dt)
-  --trace FILE.csv   write the trace CSV (columns: docs/cli.md)
-  --trace-every K    steps between trace rows, a positive integer (default 10)
+  --duration S       trial length in seconds, in [${MIN_DURATION}, ${MAX_TRIAL_SECONDS}] (default 4)
+  --dt S             time step in seconds, in [${MIN_DT}, ${MAX_DT}] (default: the creature's simulation.dt);
+                     at most ${MAX_TRIAL_STEPS} steps (duration / dt) per trial
+  --trace FILE.csv   write the trace CSV (columns: docs/cli.md), streamed; at most ${MAX_TRACE_ROWS} rows
+  --trace-every K    steps between trace rows, an integer in 1–${MAX_TRIAL_STEPS} (default 10)
 
 Prints {"distance","effort","work","steps","failed","reason"} as one line of JSON.`;
 
@@ -26,9 +30,8 @@ const FLAGS: FlagSpecs = {
   'trace-every': { value: 'K' },
 };
 
-export const MAX_DURATION = 3600; // s
-export const MAX_DT = 0.01; // s
 export const DEFAULT_TRACE_EVERY = 10;
+const DEFAULT_DURATION = 4; // s, runTrial's
 
 export interface SimulateOutput {
   distance: number; // m
@@ -44,31 +47,36 @@ export interface SimulateOptions {
   dt?: number;
   /** Steps between trace rows (default 10); only matters with `trace`. */
   traceEvery?: number;
-  /** Filled with the trace CSV header and one row per sample (DESIGN §4). */
-  trace?: { header: string; rows: string[] };
+  /** Given the trace CSV header, then one row per sample (DESIGN §4). */
+  trace?: { header: (line: string) => void; row: (line: string) => void };
 }
 
 /** The `simulate` command: argv after the command name → the JSON line to print. */
 export function simulateCommand(argv: readonly string[]): string {
   const flags = parseFlags(argv, FLAGS);
-  const duration = flags.duration !== undefined ? positiveNumber('duration', flags.duration, MAX_DURATION) : undefined;
-  const dt = flags.dt !== undefined ? positiveNumber('dt', flags.dt, MAX_DT) : undefined;
-  const traceEvery = flags['trace-every'] !== undefined ? positiveInteger('trace-every', flags['trace-every']) : DEFAULT_TRACE_EVERY;
+  const duration = flags.duration !== undefined ? trialSecondsFlag('duration', flags.duration) : undefined;
+  const dt = flags.dt !== undefined ? dtFlag(flags.dt) : undefined;
+  const traceEvery = flags['trace-every'] !== undefined ? integerIn('trace-every', flags['trace-every'], 1, MAX_TRIAL_STEPS) : DEFAULT_TRACE_EVERY;
 
   const creature = loadCreature(flags.creature, '--creature');
   const gait = loadGait(flags.gait, creature, '--gait');
-
-  const trace = flags.trace !== undefined ? { header: '', rows: [] as string[] } : undefined;
-  const out = simulate(creature, gait, { duration, dt, traceEvery, trace });
-  if (trace && flags.trace !== undefined) {
-    const text = [trace.header, ...trace.rows].join('\n') + '\n';
-    try {
-      writeFileSync(flags.trace, text);
-    } catch (err) {
-      throw new UserError(`--trace: cannot write "${flags.trace}" (${fsReason(err)})`);
-    }
+  const steps = Math.round((duration ?? DEFAULT_DURATION) / (dt ?? creature.simulation.dt));
+  checkTrialSteps(duration ?? DEFAULT_DURATION, dt ?? creature.simulation.dt, dt === undefined ? '--duration (with the creature\'s dt)' : '--duration with --dt');
+  if (flags.trace !== undefined && Math.floor(steps / traceEvery) + 1 > MAX_TRACE_ROWS) {
+    throw new UserError(`--trace-every: ${steps} steps every ${traceEvery} is more than ${MAX_TRACE_ROWS} trace rows; raise --trace-every`);
   }
-  return JSON.stringify(out);
+
+  if (flags.trace === undefined) return JSON.stringify(simulate(creature, gait, { duration, dt, traceEvery }));
+  // Streamed to a temporary file beside the target and renamed over it at the end: an error or a
+  // full disk leaves the previous trace as it was.
+  const w = new RowWriter(flags.trace, MAX_TRACE_ROWS + 1);
+  try {
+    const out = simulate(creature, gait, { duration, dt, traceEvery, trace: { header: (h) => w.row(h), row: (r) => w.row(r) } });
+    w.finish();
+    return JSON.stringify(out);
+  } finally {
+    w.abort();
+  }
 }
 
 /** Runs the trial in-process (also the library entry for other commands and tests). */
@@ -77,12 +85,12 @@ export function simulate(creature: CreatureFile, gait: GaitFile, options: Simula
   const ctrl = compileGait(model, gait);
   const trace = options.trace;
   const sampler = trace ? traceSampler(model, creature) : undefined;
-  if (trace && sampler) trace.header = sampler.header;
+  if (trace && sampler) trace.header(sampler.header);
   const result = runTrial(model, ctrl, {
     duration: options.duration,
     dt: options.dt,
     traceEvery: options.traceEvery ?? DEFAULT_TRACE_EVERY,
-    onSample: trace && sampler ? (s) => trace.rows.push(sampler.row(s)) : undefined,
+    onSample: trace && sampler ? (s) => trace.row(sampler.row(s)) : undefined,
   });
   const work: Record<string, number> = {};
   for (const j of creature.joints) work[j.name] = result.work[model.jointBody.get(j.name)!];
@@ -104,12 +112,8 @@ export function traceSampler(model: Model, creature: CreatureFile): { header: st
     }
     return cells.join(',');
   };
-  return { header: cols.map(csvCell).join(','), row };
-}
-
-/** Names may in principle contain commas or quotes; quote them as RFC 4180 says. */
-function csvCell(text: string): string {
-  return /[",\r\n]/.test(text) ? `"${text.replace(/"/g, '""')}"` : text;
+  // Names are data ("knee, left"): the header's cells are RFC 4180 fields; the rows are numbers.
+  return { header: csvRow(cols), row };
 }
 
 export function loadCreature(file: string, flag: string): CreatureFile {
@@ -121,11 +125,7 @@ export function loadGait(file: string, creature: CreatureFile, flag: string): Ga
 }
 
 function readText(file: string, flag: string): string {
-  try {
-    return readFileSync(file, 'utf8');
-  } catch (err) {
-    throw new UserError(`${flag}: cannot read "${file}" (${fsReason(err)})`);
-  }
+  return readInputText(file, flag);
 }
 
 /** `luxo.json: joints[1].actuator.kp: must be ≥ 0 (+2 more)`. */
@@ -133,15 +133,4 @@ function unwrap<T>(file: string, r: Result<T>): T {
   if (r.ok) return r.value;
   const more = r.errors.length > 1 ? ` (+${r.errors.length - 1} more)` : '';
   throw new UserError(`${file}: ${r.errors[0] ?? 'invalid'}${more}`);
-}
-
-function fsReason(err: unknown): string {
-  const code = (err as NodeJS.ErrnoException | null)?.code;
-  switch (code) {
-    case 'ENOENT': return 'no such file or directory';
-    case 'EISDIR': return 'is a directory';
-    case 'EACCES': case 'EPERM': return 'permission denied';
-    case 'ENOTDIR': return 'a parent is not a directory';
-    default: return code ?? (err instanceof Error ? err.message : String(err));
-  }
 }
