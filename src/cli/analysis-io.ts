@@ -3,7 +3,7 @@
 import path from 'node:path';
 import type { Files } from '../analysis/parameter-path.ts';
 import { csvTable } from '../formats/csv.ts';
-import { writeFilesSafe, type OutputFile } from './safe-write.ts';
+import { probeWritable, writeFilesSafe, type OutputFile } from './safe-write.ts';
 import { loadCreature, loadGait } from './simulate.ts';
 
 export function loadFiles(creatureFile: string, gaitFile: string): Files {
@@ -32,4 +32,9 @@ export function outPath(dir: string, name: string): string {
 export function writeOutputs(files: readonly OutputFile[]): string[] {
   writeFilesSafe(files);
   return files.map((f) => f.path);
+}
+
+/** Fails before the work if any output in `dir` could not be written (probeWritable). */
+export function probeOutputs(dir: string, names: readonly string[]): void {
+  for (const n of names) probeWritable(path.join(dir, n));
 }

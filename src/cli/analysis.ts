@@ -17,7 +17,7 @@ import { scatterSvg, type PointSet } from '../charts/scatter-svg.ts';
 import { compile, compileGait } from '../sim/index.ts';
 import { checkPoints, checkRangeSteps, cycleSeconds } from './analysis-limits.ts';
 import { MAX_CHART_POINTS, MAX_DT, MAX_SECTION_CYCLES, MAX_SWEEP_VALUES, MAX_TRIAL_SECONDS, MAX_TRIAL_STEPS, MIN_DT } from '../limits.ts';
-import { csvText, loadFiles, outPath, outputDir, writeOutputs } from './analysis-io.ts';
+import { csvText, loadFiles, outPath, outputDir, probeOutputs, writeOutputs } from './analysis-io.ts';
 import { checkTrialSteps, dtFlag, integerIn, parseFlags, trialSecondsFlag, workersFlag } from './args.ts';
 import { UserError } from './errors.ts';
 import { progressLine } from './progress.ts';
@@ -102,6 +102,7 @@ export async function sweepCommand(argv: readonly string[]): Promise<string> {
   if (!(Number.isInteger(members) && members >= 0 && members <= MAX_SWEEP_MEMBERS)) throw new UserError(`--members: must be an integer in 0…${MAX_SWEEP_MEMBERS}`);
   const options = { duration: f.duration ? trialSecondsFlag('duration', f.duration) : 4, dt: f.dt ? dtFlag(f.dt) : undefined, shareOf, members };
   checkRangeSteps(files, () => options.duration, options.dt, '--duration with --dt', f.param, [from, to]);
+  probeOutputs(outputDir(f.out), ['sweep.csv', 'sweep.svg']);
   const nominalValue = checkPath(files, f.param);
   const nominal = sweepRow(files, f.param, nominalValue, options);
   const rows = (await runValues({ kind: 'sweep', files, path: f.param, options }, values, f.workers, 'sweep')) as SweepRow[];
@@ -146,6 +147,7 @@ export function phaseCommand(argv: readonly string[]): string {
   const dt = f.dt ? dtFlag(f.dt) : undefined;
   checkRangeSteps(files, () => duration, dt, '--duration with --dt');
   checkPoints(Math.round(duration / (dt ?? files.creature.simulation.dt)) / every + 1, '--duration, --dt and --every');
+  probeOutputs(outputDir(f.out), ['phase.csv', 'phase.svg']);
   const p = phaseTrace(files, xv, yv, { duration, transient: f.transient ? numberInRange('transient', f.transient, 0, duration) : 5, every, dt });
   const dir = outputDir(f.out);
   const csv = csvText(['t', xv, yv, 'transient'], p.t.map((t, i) => [t, p.x[i], p.y[i], i < p.transientEnd ? 1 : 0]));
@@ -175,6 +177,7 @@ export function periodCommand(argv: readonly string[]): string {
   if (transient >= cycles) throw new UserError('--transient: must be fewer than --cycles');
   const dt = f.dt ? dtFlag(f.dt) : undefined;
   checkRangeSteps(files, (x) => cycles * cycleSeconds(x), dt, '--cycles with --dt');
+  probeOutputs(outputDir(f.out), ['period.csv', 'return-map.svg']);
   const m = compile(files.creature);
   const ctrl = compileGait(m, files.gait);
   const reader = variableReader(m, v);
@@ -215,6 +218,7 @@ export async function bifurcationCommand(argv: readonly string[]): Promise<strin
   const options = { cycles, transient, variable: v, dt: f.dt ? dtFlag(f.dt) : undefined };
   checkRangeSteps(files, (x) => cycles * cycleSeconds(x), options.dt, '--cycles with --dt', f.param, [from, to]);
   checkPoints(values.length * (cycles - transient + 1), '--steps, --cycles and --transient');
+  probeOutputs(outputDir(f.out), ['bifurcation.csv', 'bifurcation.svg']);
   const cols = (await runValues({ kind: 'bifurcation', files, path: f.param, options }, values, f.workers, 'bifurcation')) as BifurcationColumn[];
   const dir = outputDir(f.out);
   const csv = csvText(['value', 'status', 'period', 'cycle', v],

@@ -8,15 +8,19 @@
 // mean at dt/4 within 5 % of the mean at dt, and not fallen (a creature that flips over and lies
 // still is period 1 with λ < 0 too); the verdict's word, stricter, is reported beside it.
 // Each gait is kept in the output, so a robust one can be shipped with its provenance.
-import { writeFileSync } from 'node:fs';
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
 import { type TrustReport, type Verdict } from '../analysis/trust.ts';
-import { createInlineEvaluator, type Evaluator } from '../search/evaluator.ts';
+import { createInlineEvaluator } from '../search/evaluator.ts';
+import { allFailedError, tallied } from './failure-count.ts';
 import { createNodePool } from '../search/node-pool.ts';
 import { defaultSettings, synthesise, type SynthSettings } from '../search/synth.ts';
 import type { Transitions } from '../search/space.ts';
-import { parseFlags, positiveInteger } from './args.ts';
+import { csvRow } from '../formats/csv.ts';
+import { parseFlags, positiveInteger, workersFlag } from './args.ts';
 import { UserError } from './errors.ts';
+import { probeWritable, writeFileSafe, writeFilesSafe } from './safe-write.ts';
+import { shippedCreaturePath } from './shipped.ts';
+import { terminalSafeJson } from './terminal.ts';
 import { loadCreature } from './simulate.ts';
 import { trustReport } from './trust.ts';
 
@@ -53,7 +57,11 @@ export async function transitionsCommand(argv: readonly string[]): Promise<strin
     members: { value: 'M' }, cycles: { value: 'N' }, workers: { value: 'W' }, out: { value: 'FILE' }, csv: { value: 'FILE' },
   });
   const names = (f.creatures ?? 'luxo,bounder,cheetah').split(',').map((s) => s.trim()).filter(Boolean);
-  const creatures = names.map((n) => loadCreature(`public/creatures/${n}.json`, '--creatures'));
+  const creatures = names.map((n) => {
+    const file = shippedCreaturePath(n);
+    if (file === null) throw new UserError(`--creatures: "${n}" is not a shipped creature's name (e.g. luxo, bounder, cheetah)`);
+    return loadCreature(file, '--creatures');
+  });
   const bounded = (flag: string, text: string | undefined, def: number, max: number) => {
     const v = text ? positiveInteger(flag, text) : def;
     if (v > max) throw new UserError(`--${flag}: must be ≤ ${max} (got ${v})`);
@@ -63,9 +71,9 @@ export async function transitionsCommand(argv: readonly string[]): Promise<strin
   const random = bounded('random', f.random, 100, 2000), trials = bounded('trials', f.trials, 500, 5000);
   const members = bounded('members', f.members, 16, 256), cycles = bounded('cycles', f.cycles, 120, 2000);
   if (cycles < 2) throw new UserError('--cycles: must be ≥ 2');
-  const workers = f.workers ? Number(f.workers) : null;
-  if (workers !== null && !(Number.isInteger(workers) && workers >= 0 && workers <= 64)) throw new UserError('--workers: must be an integer in 0–64');
+  const workers = f.workers ? workersFlag(f.workers) : null;
 
+  for (const file of [f.out, f.csv]) if (file) probeWritable(file);
   const gaits = creatures.length * seeds * 2;
   process.stderr.write(`experiment transitions: ${creatures.length} creatures × ${seeds} seeds × 2 = ${gaits} gaits, `
     + `each synth ${random} random + ${trials} modify-and-test candidates (ensemble objective, racing), `
@@ -79,17 +87,19 @@ export async function transitionsCommand(argv: readonly string[]): Promise<strin
         const rep = await one(creature, seed, transitions, { random, trials, members, cycles, workers });
         reports.push(rep);
         const { gait: _g, ...brief } = rep;
-        process.stderr.write(`${JSON.stringify(brief)}\n`);
-        // Written after every gait, so a long run's results so far are on disk.
-        if (f.out) writeFileSync(f.out, JSON.stringify({ partial: true, gaits: reports }, null, 2) + '\n');
+        process.stderr.write(`${terminalSafeJson(JSON.stringify(brief))}\n`);
+        // Written after every gait (each time whole, by rename), so a long run's results so far are on disk.
+        if (f.out) writeFileSafe(f.out, JSON.stringify({ partial: true, gaits: reports }, null, 2) + '\n');
       }
     }
   }
   const seconds = (performance.now() - t0) / 1000;
   const summary = summarise(reports);
   const budget = { seeds, firstSeed, random, trials, members, cycles, objective: 'ensemble (synth default)' };
-  if (f.out) writeFileSync(f.out, JSON.stringify({ ...budget, seconds: +seconds.toFixed(1), summary, gaits: reports }, null, 2) + '\n');
-  if (f.csv) writeFileSync(f.csv, toCsv(reports));
+  const outputs = [];
+  if (f.out) outputs.push({ path: f.out, data: JSON.stringify({ ...budget, seconds: +seconds.toFixed(1), summary, gaits: reports }, null, 2) + '\n' });
+  if (f.csv) outputs.push({ path: f.csv, data: toCsv(reports) });
+  writeFilesSafe(outputs);
   return JSON.stringify({ experiment: 'transitions', ...budget, seconds: +seconds.toFixed(1), gaits: reports.length, summary, out: f.out ?? null });
 }
 
@@ -99,12 +109,14 @@ async function one(creature: CreatureFile, seed: number, transitions: Transition
   const base = defaultSettings(creature, { seed, random: o.random, trials: o.trials });
   const s: SynthSettings = { ...base, space: { ...base.space, timing: 'durations', transitions } };
   const job = { creature, space: s.space, trial: s.trial };
-  const ev: Evaluator = o.workers === 0 ? createInlineEvaluator(job) : createNodePool(job, o.workers ? { workers: o.workers } : {});
+  const { ev, tally } = tallied(o.workers === 0 ? createInlineEvaluator(job) : createNodePool(job, o.workers ? { workers: o.workers } : {}));
   const t = performance.now();
   try {
     const r = await synthesise(ev, creature, s, {
       trust: { members: o.members, cycles: o.cycles },
       assess: (c, g, opts) => trustReport({ creature: c, gait: g }, opts, o.workers),
+    }).catch((e: unknown) => {
+      throw allFailedError(`experiment transitions (${creature.name}, seed ${seed}, ${transitions})`, tally, e);
     });
     return { creature: creature.name, seed, transitions, ...fromReport(r.trust), objective: r.objective,
       events: (r.gait.events ?? []).filter((e) => e).length, seconds: +((performance.now() - t) / 1000).toFixed(1), gait: r.gait };
@@ -146,9 +158,11 @@ export function summarise(reports: readonly GaitReport[]) {
 }
 
 export function toCsv(reports: readonly GaitReport[]): string {
-  const head = 'creature,seed,transitions,events,score,objective,mean_dt,mean_dt2,mean_dt4,se_dt,speed,period,lyapunov_per_s,verdict,robust_item3,seconds';
+  const head = ['creature', 'seed', 'transitions', 'events', 'score', 'objective', 'mean_dt', 'mean_dt2', 'mean_dt4', 'se_dt', 'speed', 'period',
+    'lyapunov_per_s', 'verdict', 'robust_item3', 'seconds'];
   const v = (x: number | null | undefined) => (x === null || x === undefined ? '' : String(+x.toPrecision(6)));
-  return [head, ...reports.map((r) => [r.creature, r.seed, r.transitions, r.events, v(r.score), v(r.objective), v(r.mean[0]), v(r.mean[1]), v(r.mean[2]),
-    v(r.se[0]), v(r.speed), r.period ?? '', v(r.lyapunovPerSecond), r.verdict, r.robust, r.seconds].join(','))].join('\n') + '\n';
+  // RFC 4180 fields: a creature's name is data and may hold a comma or a quote.
+  return [csvRow(head), ...reports.map((r) => csvRow([r.creature, r.seed, r.transitions, r.events, v(r.score), v(r.objective), v(r.mean[0]), v(r.mean[1]), v(r.mean[2]),
+    v(r.se[0]), v(r.speed), r.period ?? '', v(r.lyapunovPerSecond), r.verdict, r.robust, r.seconds]))].join('\n') + '\n';
 }
 

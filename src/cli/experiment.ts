@@ -7,13 +7,14 @@ import { bandAcrossRuns } from '../charts/quantiles.ts';
 import { lineChartSvg, type Series } from '../charts/line-chart-svg.ts';
 import { experimentSettings, experimentSpec, runExperiment, type ExperimentResult } from '../search/experiments.ts';
 import { DEFAULT_ENSEMBLE, MAX_MEMBERS } from '../search/evaluation.ts';
-import { createInlineEvaluator, type Evaluator } from '../search/evaluator.ts';
+import { createInlineEvaluator } from '../search/evaluator.ts';
 import { createNodePool } from '../search/node-pool.ts';
 import { csvRow } from '../formats/csv.ts';
 import { MAX_CLI_RUNS, MAX_CLI_TRIALS, MAX_SEED } from '../limits.ts';
 import { checkTrialSteps, dtFlag, integerIn, parseFlags, workersFlag } from './args.ts';
 import { UserError } from './errors.ts';
-import { writeFilesSafe } from './safe-write.ts';
+import { probeWritable, writeFilesSafe } from './safe-write.ts';
+import { allFailedError, tallied } from './failure-count.ts';
 import { shippedCreaturePath } from './shipped.ts';
 import { loadCreature } from './simulate.ts';
 import { progressLine } from './progress.ts';
@@ -52,16 +53,21 @@ export async function experimentCommand(argv: readonly string[]): Promise<string
   // Each run's best is re-scored at dt/4: that trial too must stay within the step ceiling.
   checkTrialSteps(settings.trial.duration ?? 4, dt, f.dt ? '--dt' : '--creature (its simulation.dt)', 4);
   const job = { creature, space: settings.space, trial: settings.trial };
-  const ev: Evaluator = workers === 0 ? createInlineEvaluator(job) : createNodePool(job, workers ? { workers } : {});
+  const dir = f.out ?? '.';
+  for (const ext of ['csv', 'svg', 'json']) probeWritable(path.join(dir, `${name}.${ext}`));
+  const { ev, tally } = tallied(workers === 0 ? createInlineEvaluator(job) : createNodePool(job, workers ? { workers } : {}));
   const progress = progressLine(process.stderr);
   let result: ExperimentResult;
   try {
-    result = await runExperiment(ev, creature, spec, settings, { onProgress: (d, t) => progress(`experiment ${name}`, d, t) });
+    result = await runExperiment(ev, creature, spec, settings, { onProgress: (d, t) => progress(`experiment ${name}`, d, t) })
+      .catch((e: unknown) => {
+        progress.end();
+        throw allFailedError(`experiment ${name}`, tally, e);
+      });
     progress.end();
   } finally {
     await ev.close();
   }
-  const dir = f.out ?? '.';
   const files = writeExperiment(dir, result, creature.name, seed);
   return JSON.stringify({ experiment: name, creature: creature.name, seconds: +result.seconds.toFixed(2), trials: result.trials,
     trialsPerSecond: +(result.trials / result.seconds).toFixed(1), workers: ev.workers, objective, members: objective === 'ensemble' ? members : 1,

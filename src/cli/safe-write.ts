@@ -178,3 +178,12 @@ export class RowWriter {
     removeQuietly(this.fs, this.temp);
   }
 }
+
+/** Fails now, as the final write would, if `target` cannot be written (a missing permission, a
+ *  file where a folder should be): checked before a long run, so its result is not lost at the end. */
+export function probeWritable(target: string, fs: SafeFs = nodeFs): void {
+  checkReplaceable(fs, target);
+  const { temp, fd } = openTemp(fs, target);
+  try { fs.closeSync(fd); } catch { /* an empty temporary file */ }
+  removeQuietly(fs, temp);
+}

@@ -1,6 +1,5 @@
 // `windup synth`: both phases of synthesis on a creature file, in worker_threads, with progress
 // (and an ETA) on stderr and the result as JSON on stdout; the gait is written with provenance.
-import { writeFileSync } from 'node:fs';
 import type { CreatureFile } from '../formats/types.ts';
 import { serialiseGait } from '../formats/index.ts';
 import { createInlineEvaluator, type Evaluator } from '../search/evaluator.ts';
@@ -9,8 +8,12 @@ import { trustSummary } from '../analysis/trust.ts';
 import { trustReport } from './trust.ts';
 import { DEFAULT_ENSEMBLE, MAX_MEMBERS } from '../search/evaluation.ts';
 import { defaultSettings, NoRobustGaitError, STRATEGIES, synthesise, type Strategy, type SynthSettings } from '../search/synth.ts';
-import { parseFlags, positiveInteger, positiveNumber } from './args.ts';
+import { MAX_CLI_RUNS, MAX_CLI_TRIALS, MAX_POSES, MAX_SEED } from '../limits.ts';
+import { MAX_SECTION_SECONDS } from '../analysis/trust.ts';
+import { checkTrialSteps, dtFlag, integerIn, parseFlags, poseDurationFlag, positiveNumber, trialSecondsFlag, workersFlag } from './args.ts';
 import { UserError } from './errors.ts';
+import { allFailedError, tallied } from './failure-count.ts';
+import { probeWritable, writeFileSafe } from './safe-write.ts';
 import { loadCreature } from './simulate.ts';
 import { progressLine } from './progress.ts';
 
@@ -45,29 +48,34 @@ function oneOf<T extends string>(flag: string, text: string, options: readonly T
   return text as T;
 }
 
-function integer(flag: string, text: string, min: number): number {
+function integer(flag: string, text: string, min: number, max: number): number {
   const x = /^[+-]?\d+$/.test(text.trim()) ? Number(text) : NaN;
   if (!(Number.isSafeInteger(x) && x >= min)) throw new UserError(`--${flag}: must be an integer ≥ ${min}`);
+  if (x > max) throw new UserError(`--${flag}: must be at most ${max} (got ${x})`);
   return x;
 }
 
+const count = (flag: string, text: string, max: number) => integer(flag, text, 1, max);
+
 export function parseSynthFlags(argv: readonly string[]): { creature: CreatureFile; settings: SynthSettings; workers: number | null; out: string | null; requireRobust: boolean } {
   const f = parseFlags(argv, FLAGS);
+  const workers = f.workers ? workersFlag(f.workers) : null;
+  const poses = f.poses ? count('poses', f.poses, MAX_POSES) : undefined;
   const creature = loadCreature(f.creature, '--creature');
-  const base = defaultSettings(creature, f.poses ? { space: { ...defaultSettings(creature).space, nState: positiveInteger('poses', f.poses) } } : {});
+  const base = defaultSettings(creature, poses ? { space: { ...defaultSettings(creature).space, nState: poses } } : {});
   const s: SynthSettings = structuredClone(base);
-  if (f.seed) s.seed = integer('seed', f.seed, 0);
-  if (f.random) s.random = positiveInteger('random', f.random);
-  if (f.keep) s.keep = positiveInteger('keep', f.keep);
-  if (f.trials) s.trials = integer('trials', f.trials, 0);
+  if (f.seed) s.seed = integer('seed', f.seed, 0, MAX_SEED);
+  if (f.random) s.random = count('random', f.random, MAX_CLI_TRIALS);
+  if (f.keep) s.keep = count('keep', f.keep, MAX_CLI_RUNS);
+  if (f.trials) s.trials = integer('trials', f.trials, 0, MAX_CLI_TRIALS);
   if (f.strategy) s.strategy = oneOf<Strategy>('strategy', f.strategy, STRATEGIES);
-  if (f.changes) s.changes = positiveInteger('changes', f.changes);
+  if (f.changes) s.changes = count('changes', f.changes, MAX_CLI_RUNS);
   if (f.delta) s.deltaStart = positiveNumber('delta', f.delta, 1);
   if (f.t0) s.anneal = { ...s.anneal, t0: positiveNumber('t0', f.t0, 1e6), tEnd: positiveNumber('t0', f.t0, 1e6) / 100 };
   if (f.sigma) s.sigma = positiveNumber('sigma', f.sigma, 1);
-  if (f.lambda) s.lambda = positiveInteger('lambda', f.lambda);
-  if (f.restarts) s.restarts = positiveInteger('restarts', f.restarts);
-  if (f['duration-per-pose']) s.space.duration = positiveNumber('duration-per-pose', f['duration-per-pose'], 10);
+  if (f.lambda) s.lambda = count('lambda', f.lambda, MAX_CLI_RUNS);
+  if (f.restarts) s.restarts = count('restarts', f.restarts, MAX_CLI_RUNS);
+  if (f['duration-per-pose']) s.space.duration = poseDurationFlag('duration-per-pose', f['duration-per-pose']);
   if (f.timing) s.space.timing = oneOf('timing', f.timing, ['fixed', 'period', 'durations'] as const);
   if (f.transitions) s.space.transitions = oneOf('transitions', f.transitions, ['timed', 'events'] as const);
   if (f.interpolation) s.space.interpolation = oneOf('interpolation', f.interpolation, ['hold', 'linear'] as const);
@@ -75,10 +83,10 @@ export function parseSynthFlags(argv: readonly string[]): { creature: CreatureFi
   if (f['fall-guard']) s.trial.fallGuard = oneOf('fall-guard', f['fall-guard'], ['on', 'off'] as const) === 'on';
   if (f['max-turn']) s.trial.maxRootTurnDeg = positiveNumber('max-turn', f['max-turn'], 3600);
   parseObjective(f, s);
-  if (f['trial-duration']) s.trial.duration = positiveNumber('trial-duration', f['trial-duration'], 3600);
-  if (f.dt) s.trial.dt = positiveNumber('dt', f.dt, 0.01);
+  if (f['trial-duration']) s.trial.duration = trialSecondsFlag('trial-duration', f['trial-duration']);
+  if (f.dt) s.trial.dt = dtFlag(f.dt);
   if (s.restarts > s.keep) s.keep = s.restarts;
-  const workers = f.workers ? integer('workers', f.workers, 0) : null;
+  checkSynthSteps(s, creature.simulation.dt, f.dt !== undefined);
   const requireRobust = f.require ? oneOf('require', f.require, ['robust'] as const) === 'robust' : false;
   return { creature, settings: s, workers, out: f.out ?? null, requireRobust };
 }
@@ -89,8 +97,7 @@ function parseObjective(f: Record<string, string>, s: SynthSettings): void {
   const objective = f.objective ? oneOf('objective', f.objective, ['ensemble', 'single'] as const) : 'ensemble';
   const flag = f.ensemble ? 'ensemble' : 'robust';
   const text = f.ensemble ?? f.robust;
-  const members = text === undefined ? DEFAULT_ENSEMBLE.members : integer(flag, text, 1);
-  if (members > MAX_MEMBERS) throw new UserError(`--${flag}: must be at most ${MAX_MEMBERS} (got ${members})`);
+  const members = text === undefined ? DEFAULT_ENSEMBLE.members : integer(flag, text, 1, MAX_MEMBERS);
   if (objective === 'single') {
     if (text !== undefined) throw new UserError(`--${flag}: needs --objective ensemble (the single objective has one trial)`);
     if (f.race) throw new UserError('--race: needs --objective ensemble (the single objective has nothing to race)');
@@ -101,11 +108,23 @@ function parseObjective(f: Record<string, string>, s: SynthSettings): void {
   s.trial.ensemble = { ...DEFAULT_ENSEMBLE, members, race, seed: s.seed };
 }
 
+/** Before any work: a pose longer than one step, and the longest runs within MAX_TRIAL_STEPS: the
+ *  finalists' trust verdict re-runs each trial at dt/4 and takes a section of up to
+ *  MAX_SECTION_SECONDS at dt. */
+function checkSynthSteps(s: SynthSettings, creatureDt: number, dtGiven: boolean): void {
+  const dt = s.trial.dt ?? creatureDt;
+  const dtName = dtGiven ? '--dt' : "the creature's dt";
+  if (s.space.duration < dt) throw new UserError(`--duration-per-pose: ${s.space.duration} s is shorter than one time step (${dtName} ${dt} s)`);
+  checkTrialSteps(s.trial.duration ?? 4, dt, `--trial-duration with ${dtName}`, 4);
+  checkTrialSteps(MAX_SECTION_SECONDS, dt, `${dtName} (the trust verdict's ${MAX_SECTION_SECONDS}-s section)`);
+}
+
 export async function synthCommand(argv: readonly string[]): Promise<string> {
   const { creature, settings, workers, out, requireRobust } = parseSynthFlags(argv);
+  if (out) probeWritable(out);
   const job = { creature, space: settings.space, trial: settings.trial };
   // --workers 0 runs in this thread (no workers at all): the fallback, and a check of determinism.
-  const ev: Evaluator = workers === 0 ? createInlineEvaluator(job) : createNodePool(job, workers ? { workers } : {});
+  const { ev, tally } = tallied(workers === 0 ? createInlineEvaluator(job) : createNodePool(job, workers ? { workers } : {}));
   const t0 = performance.now();
   const progress = progressLine(process.stderr);
   try {
@@ -116,17 +135,11 @@ export async function synthCommand(argv: readonly string[]): Promise<string> {
       assess: (c, g, o) => trustReport({ creature: c, gait: g }, o, workers),
     }).catch((e: unknown) => {
       progress.end();
-      throw e instanceof NoRobustGaitError ? new UserError(`--require robust: ${e.message}`) : e;
+      throw e instanceof NoRobustGaitError ? new UserError(`--require robust: ${e.message}`) : allFailedError('synth', tally, e);
     });
     progress.end();
     const seconds = (performance.now() - t0) / 1000;
-    if (out) {
-      try {
-        writeFileSync(out, serialiseGait(r.gait));
-      } catch (e) {
-        throw new UserError(`--out: cannot write "${out}" (${(e as NodeJS.ErrnoException).code ?? String(e)})`);
-      }
-    }
+    if (out) writeFileSafe(out, serialiseGait(r.gait)); // the previous gait stays whole if this fails
     return JSON.stringify({
       score: r.score, objective: r.objective, objectiveStandardError: r.objectiveStandardError, members: r.members,
       randomBestScore: r.randomBestScore, trials: r.trials, failedTrials: r.failedTrials, fellTrials: r.fellTrials,

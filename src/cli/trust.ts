@@ -2,10 +2,10 @@
 // reasons, and every number — computed in worker_threads (--workers 0: in this thread; the
 // report is the same to the bit either way).
 import { createNodeAnalysisPool } from '../analysis/node-analysis-pool.ts';
-import { assessTrustWith, MAX_CYCLES, MAX_MEMBERS, trustRunner, type TrustOptions, type TrustPart, type TrustReport } from '../analysis/trust.ts';
+import { assessTrustWith, MAX_CYCLES, trustSettings, MAX_MEMBERS, trustRunner, type TrustOptions, type TrustPart, type TrustReport } from '../analysis/trust.ts';
 import type { Files } from '../analysis/parameter-path.ts';
 import { loadFiles } from './analysis-io.ts';
-import { parseFlags, positiveInteger, positiveNumber } from './args.ts';
+import { checkTrialSteps, dtFlag, parseFlags, positiveInteger, positiveNumber, trialSecondsFlag, workersFlag } from './args.ts';
 import { UserError } from './errors.ts';
 import { progressLine } from './progress.ts';
 
@@ -14,6 +14,8 @@ export const TRUST_USAGE = `usage: windup trust --creature FILE --gait FILE [--d
 Prints the gait's trust verdict as JSON: robust, knife-edge, chaotic or fell, the reasons, the period and
 Lyapunov exponent (N cycles, default 120, half dropped), the single score at dt, dt/2 and dt/4, and the mean
 ± standard error, sd, min and max over M perturbed starts (default 16) at each. docs/analysis.md has the rules.`;
+
+const TRUST_MAX_SECONDS = 60; // a verdict's trial, s: as before (the verdict runs 3 × (M + 1) of them)
 
 const FLAGS = {
   creature: { required: true, value: 'FILE' }, gait: { required: true, value: 'FILE' }, dt: { value: 'S' }, members: { value: 'M' },
@@ -31,10 +33,10 @@ export function parseTrustFlags(argv: readonly string[]): { files: Files; option
   const f = parseFlags(argv, FLAGS);
   const files = loadFiles(f.creature, f.gait);
   const options: TrustOptions = {};
-  if (f.dt) options.dt = positiveNumber('dt', f.dt, 0.01);
+  if (f.dt) options.dt = dtFlag(f.dt);
   if (f.members) options.members = limited('members', f.members, 1, MAX_MEMBERS);
   if (f.cycles) options.cycles = limited('cycles', f.cycles, 2, MAX_CYCLES);
-  if (f.duration) options.duration = positiveNumber('duration', f.duration, 60);
+  if (f.duration) options.duration = trialSecondsFlag('duration', f.duration, TRUST_MAX_SECONDS);
   if (f.metric) {
     if (f.metric !== 'distance' && f.metric !== 'distance-per-effort') throw new UserError(`--metric: must be one of distance, distance-per-effort (got "${f.metric}")`);
     options.metric = f.metric;
@@ -44,12 +46,17 @@ export function parseTrustFlags(argv: readonly string[]): { files: Files; option
     options.fallGuard = f['fall-guard'] === 'on';
   }
   if (f['max-turn']) options.maxRootTurnDeg = positiveNumber('max-turn', f['max-turn'], 3600);
-  let workers: number | null = null;
-  if (f.workers) {
-    workers = /^\d+$/.test(f.workers) ? Number(f.workers) : NaN;
-    if (!(Number.isSafeInteger(workers) && workers <= 64)) throw new UserError('--workers: must be an integer in 0–64');
-  }
+  const workers = f.workers ? workersFlag(f.workers) : null;
+  checkVerdictSteps(files, options, f.dt ? '--dt' : '--creature (its simulation.dt)');
   return { files, options, workers };
+}
+
+/** A verdict's longest runs within MAX_TRIAL_STEPS: each trial again at dt/4, and the section of
+ *  `cycles` control cycles at dt. Checked before any work (synth checks its finalists' verdicts too). */
+export function checkVerdictSteps(files: Files, options: TrustOptions, flags: string): void {
+  const s = trustSettings(files.creature, files.gait, options);
+  checkTrialSteps(s.duration, s.dt, `--duration with ${flags}`, 4);
+  checkTrialSteps(s.cycles * files.gait.durations.reduce((a, b) => a + b, 0), s.dt, `--cycles with ${flags}`);
 }
 
 /** The report, with its tasks run in `workers` worker_threads (0: this thread; null: one per core). */
