@@ -190,14 +190,14 @@ describe('windup usage and user errors', () => {
   });
 
   it('--dt 0', () => {
-    expectUserError(simulate('--dt', '0'), '--dt: must be a number > 0 and ≤ 0.01');
+    expectUserError(simulate('--dt', '0'), '--dt: must be a number in [0.000001, 0.01] (got 0)');
   });
 
   it('bad --duration and --trace-every', () => {
-    expectUserError(simulate('--duration', '-1'), '--duration: must be a number > 0 and ≤ 3600');
-    expectUserError(simulate('--duration', '4s'), '--duration: must be a number > 0 and ≤ 3600');
-    expectUserError(simulate('--trace-every', '0'), '--trace-every: must be a positive integer');
-    expectUserError(simulate('--trace-every', '2.5'), '--trace-every: must be a positive integer');
+    expectUserError(simulate('--duration', '-1'), '--duration: must be a number in [0.0001, 3600] (got -1)');
+    expectUserError(simulate('--duration', '4s'), '--duration: must be a number in [0.0001, 3600] (got 4s)');
+    expectUserError(simulate('--trace-every', '0'), '--trace-every: must be an integer in 1–20000000 (got 0)');
+    expectUserError(simulate('--trace-every', '2.5'), '--trace-every: must be an integer in 1–20000000 (got 2.5)');
   });
 
   it('unknown flag', () => {
@@ -212,7 +212,9 @@ describe('windup usage and user errors', () => {
     expectUserError(windup('fly'), 'unknown command "fly"');
   });
 
-  it('an unwritable trace file', () => {
-    expectUserError(simulate('--duration', '0.01', '--trace', join(tmp, 'no-such-dir', 't.csv')), '--trace: cannot write');
+  it('an unwritable trace file (its folder would be a file)', () => {
+    const file = join(tmp, 'a-file');
+    writeFileSync(file, 'x');
+    expectUserError(simulate('--duration', '0.01', '--trace', join(file, 't.csv')), `cannot write ${join(file, 't.csv')}: ENOTDIR`);
   });
 });

@@ -43,7 +43,7 @@ describe('windup trust', () => {
       [[...LUXO, '--members', '0'], '--members: must be a positive integer'],
       [[...LUXO, '--members', '100000'], '--members: must be an integer in 1–'],
       [[...LUXO, '--cycles', '1'], '--cycles: must be an integer in 2–'],
-      [[...LUXO, '--dt', '-1'], '--dt: must be a number > 0'],
+      [[...LUXO, '--dt', '-1'], '--dt: must be a number in [0.000001, 0.01]'],
       [[...LUXO, '--metric', 'speed'], '--metric: must be one of distance, distance-per-effort'],
       [[...LUXO, '--workers', 'many'], '--workers: must be an integer'],
       [['--creature', 'public/creatures/luxo.json'], '--gait: required'],
