@@ -25,8 +25,7 @@ import { progressLine } from './progress.ts';
 const COMMON = { creature: { required: true, value: 'FILE' }, gait: { required: true, value: 'FILE' }, out: { value: 'DIR' }, dt: { value: 'S' } };
 
 /** Runs the values of an analysis job in worker_threads (--workers 0: in this thread). */
-async function runValues(job: AnalysisJob, values: number[], workersText: string | undefined, label: string): Promise<AnalysisResult[]> {
-  const workers = workersText === undefined ? undefined : workersFlag(workersText);
+async function runValues(job: AnalysisJob, values: number[], workers: number | undefined, label: string): Promise<AnalysisResult[]> {
   const pool = workers === 0 ? inlineAnalysis(job) : createNodeAnalysisPool(job, workers);
   const progress = progressLine(process.stderr);
   try {
@@ -37,6 +36,12 @@ async function runValues(job: AnalysisJob, values: number[], workersText: string
     await pool.close();
   }
 }
+
+/** The flags that set a run's length, as a message names them: `--duration with --dt`. */
+const withDt = (flag: string, dt: string | undefined) => (dt !== undefined ? `${flag} with --dt` : `${flag} (with the creature's dt)`);
+
+/** --workers, read before any work. */
+const workersOf = (text: string | undefined) => (text === undefined ? undefined : workersFlag(text));
 
 function numberInRange(flag: string, text: string, min: number, max: number): number {
   const x = number(flag, text);
@@ -92,6 +97,7 @@ function sweepSeries(r: SweepResult, share: string) {
 export async function sweepCommand(argv: readonly string[]): Promise<string> {
   const f = parseFlags(argv, { ...COMMON, param: { required: true, value: 'PATH' }, from: { required: true, value: 'A' }, to: { required: true, value: 'B' },
     steps: { value: 'N' }, share: { value: 'J1,J2' }, duration: { value: 'S' }, workers: { value: 'W' }, members: { value: 'M' } });
+  const workers = workersOf(f.workers);
   const files = loadFiles(f.creature, f.gait);
   checkPath(files, f.param);
   const from = number('from', f.from), to = number('to', f.to);
@@ -101,11 +107,11 @@ export async function sweepCommand(argv: readonly string[]): Promise<string> {
   const members = f.members ? Number(f.members) : 0;
   if (!(Number.isInteger(members) && members >= 0 && members <= MAX_SWEEP_MEMBERS)) throw new UserError(`--members: must be an integer in 0…${MAX_SWEEP_MEMBERS}`);
   const options = { duration: f.duration ? trialSecondsFlag('duration', f.duration) : 4, dt: f.dt ? dtFlag(f.dt) : undefined, shareOf, members };
-  checkRangeSteps(files, () => options.duration, options.dt, '--duration with --dt', f.param, [from, to]);
+  checkRangeSteps(files, () => options.duration, options.dt, withDt('--duration', f.dt), f.param, [from, to]);
   probeOutputs(outputDir(f.out), ['sweep.csv', 'sweep.svg']);
   const nominalValue = checkPath(files, f.param);
   const nominal = sweepRow(files, f.param, nominalValue, options);
-  const rows = (await runValues({ kind: 'sweep', files, path: f.param, options }, values, f.workers, 'sweep')) as SweepRow[];
+  const rows = (await runValues({ kind: 'sweep', files, path: f.param, options }, values, workers, 'sweep')) as SweepRow[];
   const r = normaliseSweep(files, f.param, nominal, rows, options);
   const dir = outputDir(f.out);
   const joints = files.creature.joints.map((j) => j.name);
@@ -145,7 +151,7 @@ export function phaseCommand(argv: readonly string[]): string {
   const duration = f.duration ? trialSecondsFlag('duration', f.duration) : 20;
   const every = f.every ? integerIn('every', f.every, 1, MAX_TRIAL_STEPS) : 20;
   const dt = f.dt ? dtFlag(f.dt) : undefined;
-  checkRangeSteps(files, () => duration, dt, '--duration with --dt');
+  checkRangeSteps(files, () => duration, dt, withDt('--duration', f.dt));
   checkPoints(Math.round(duration / (dt ?? files.creature.simulation.dt)) / every + 1, '--duration, --dt and --every');
   probeOutputs(outputDir(f.out), ['phase.csv', 'phase.svg']);
   const p = phaseTrace(files, xv, yv, { duration, transient: f.transient ? numberInRange('transient', f.transient, 0, duration) : 5, every, dt });
@@ -176,7 +182,7 @@ export function periodCommand(argv: readonly string[]): string {
   const transient = f.transient ? integerIn('transient', f.transient, 1, MAX_SECTION_CYCLES) : Math.floor(cycles / 2);
   if (transient >= cycles) throw new UserError('--transient: must be fewer than --cycles');
   const dt = f.dt ? dtFlag(f.dt) : undefined;
-  checkRangeSteps(files, (x) => cycles * cycleSeconds(x), dt, '--cycles with --dt');
+  checkRangeSteps(files, (x) => cycles * cycleSeconds(x), dt, withDt('--cycles', f.dt));
   probeOutputs(outputDir(f.out), ['period.csv', 'return-map.svg']);
   const m = compile(files.creature);
   const ctrl = compileGait(m, files.gait);
@@ -206,6 +212,7 @@ directory). Defaults: steps 100 (≤ ${MAX_SWEEP_VALUES}), cycles 150, transient
 export async function bifurcationCommand(argv: readonly string[]): Promise<string> {
   const f = parseFlags(argv, { ...COMMON, param: { required: true, value: 'PATH' }, from: { required: true, value: 'A' }, to: { required: true, value: 'B' },
     steps: { value: 'N' }, cycles: { value: 'N' }, transient: { value: 'N' }, var: { value: 'VAR' }, workers: { value: 'W' } });
+  const workers = workersOf(f.workers);
   const files = loadFiles(f.creature, f.gait);
   checkPath(files, f.param);
   const v = f.var ?? 'root.y';
@@ -216,10 +223,10 @@ export async function bifurcationCommand(argv: readonly string[]): Promise<strin
   const from = number('from', f.from), to = number('to', f.to);
   const values = linspace(from, to, f.steps ? integerIn('steps', f.steps, 1, MAX_SWEEP_VALUES) : 100);
   const options = { cycles, transient, variable: v, dt: f.dt ? dtFlag(f.dt) : undefined };
-  checkRangeSteps(files, (x) => cycles * cycleSeconds(x), options.dt, '--cycles with --dt', f.param, [from, to]);
+  checkRangeSteps(files, (x) => cycles * cycleSeconds(x), options.dt, withDt('--cycles', f.dt), f.param, [from, to]);
   checkPoints(values.length * (cycles - transient + 1), '--steps, --cycles and --transient');
   probeOutputs(outputDir(f.out), ['bifurcation.csv', 'bifurcation.svg']);
-  const cols = (await runValues({ kind: 'bifurcation', files, path: f.param, options }, values, f.workers, 'bifurcation')) as BifurcationColumn[];
+  const cols = (await runValues({ kind: 'bifurcation', files, path: f.param, options }, values, workers, 'bifurcation')) as BifurcationColumn[];
   const dir = outputDir(f.out);
   const csv = csvText(['value', 'status', 'period', 'cycle', v],
     cols.flatMap((c) => (c.samples.length ? c.samples.map((s, k) => [c.value, c.status, c.period, transient + k, s]) : [[c.value, c.status, c.period, null, null]])));
