@@ -63,7 +63,7 @@ describe('windup synth', () => {
   it('refuses bad settings with a one-line message naming the flag', () => {
     const bad = [
       [['--strategy', 'greedy'], '--strategy: must be one of fixed-range, fixed-delta, random-delta, anneal, cmaes, one-plus-lambda'],
-      [['--changes', '0'], '--changes: must be a positive integer'],
+      [['--changes', '0'], '--changes: must be an integer ≥ 1'],
       [['--delta', '2'], '--delta: must be a number > 0 and ≤ 1'],
       [['--timing', 'sometimes'], '--timing: must be one of fixed, period, durations'],
       [['--metric', 'speed'], '--metric: must be one of distance, distance-per-effort'],
@@ -101,7 +101,7 @@ describe('windup synth --objective single', () => {
 describe('windup experiment', () => {
   it('refuses --ensemble without the ensemble objective, and M beyond the limit', () => {
     for (const [flags, message] of [[['--ensemble', '4'], '--ensemble: needs --objective ensemble'],
-      [['--objective', 'ensemble', '--ensemble', '999'], '--ensemble: must be at most 256 (got 999)'],
+      [['--objective', 'ensemble', '--ensemble', '999'], '--ensemble: must be an integer in 1–256 (got 999)'],
       [['--objective', 'mean'], '--objective: must be single or ensemble']] as const) {
       const r = windup('experiment', 'fig6', ...flags);
       expect(r.code).toBe(2);
