@@ -37,6 +37,8 @@ async function runValues(job: AnalysisJob, values: number[], workers: number | u
   }
 }
 
+const BLEW_UP = 'non-finite state (the simulation blew up)';
+
 /** The flags that set a run's length, as a message names them: `--duration with --dt`. */
 const withDt = (flag: string, dt: string | undefined) => (dt !== undefined ? `${flag} with --dt` : `${flag} (with the creature's dt)`);
 
@@ -129,7 +131,8 @@ export async function sweepCommand(argv: readonly string[]): Promise<string> {
     xLabel: `${f.param}${lostNote}`, yLabel: members > 0 ? `relative to the nominal design (${members} perturbed starts)` : 'relative to the nominal design',
     yZero: true, series: sweepSeries(r, r.shareOf.join(', ') || '—') });
   const written = writeOutputs([{ path: outPath(dir, 'sweep.csv'), data: csv }, { path: outPath(dir, 'sweep.svg'), data: svg }]);
-  return JSON.stringify({ param: f.param, nominalValue: r.nominalValue, nominal: { speed: r.nominal.speed, effort: r.nominal.effort, share: r.nominal.share,
+  return JSON.stringify({ param: f.param, nominalValue: r.nominalValue, nominal: { status: r.nominal.status, reason: r.nominal.reason,
+    speed: r.nominal.speed, effort: r.nominal.effort, share: r.nominal.share,
     ...(r.nominal.ensemble ? { ensemble: r.nominal.ensemble } : {}) },
     shareOf: r.shareOf, values: r.rows.length, ok: r.rows.filter((x) => x.status === 'ok').length, fell: r.rows.filter((x) => x.status === 'fell').map((x) => x.value),
     failed: r.rows.filter((x) => x.status === 'failed').map((x) => x.value), invalid: r.rows.filter((x) => x.status === 'invalid').map((x) => x.value),
@@ -189,6 +192,8 @@ export function periodCommand(argv: readonly string[]): string {
   const reader = variableReader(m, v);
   if (!reader.ok) throw new UserError(`--var: ${reader.errors[0]}`);
   const sec = poincareSection(m, ctrl, cycles, [reader.value], { dt });
+  // A blow-up between the section's own checks leaves NaN samples: report it as the failure it is.
+  if (!sec.failed && sec.values.some((x) => !Number.isFinite(x[0]))) Object.assign(sec, { failed: true, reason: BLEW_UP });
   const kept = sec.states.slice(transient);
   const period = detectPeriod(kept, { maxPeriod: 16, tail: kept.length, absTol: sectionTolerance(m.nDof) });
   const lyap = largestLyapunov(m, ctrl, Math.min(100, cycles - transient), transient, { dt });
@@ -226,7 +231,8 @@ export async function bifurcationCommand(argv: readonly string[]): Promise<strin
   checkRangeSteps(files, (x) => cycles * cycleSeconds(x), options.dt, withDt('--cycles', f.dt), f.param, [from, to]);
   checkPoints(values.length * (cycles - transient + 1), '--steps, --cycles and --transient');
   probeOutputs(outputDir(f.out), ['bifurcation.csv', 'bifurcation.svg']);
-  const cols = (await runValues({ kind: 'bifurcation', files, path: f.param, options }, values, workers, 'bifurcation')) as BifurcationColumn[];
+  const cols = ((await runValues({ kind: 'bifurcation', files, path: f.param, options }, values, workers, 'bifurcation')) as BifurcationColumn[])
+    .map((c) => (c.status === 'ok' && c.samples.some((x) => !Number.isFinite(x)) ? { ...c, status: 'failed' as const, period: null, reason: BLEW_UP } : c));
   const dir = outputDir(f.out);
   const csv = csvText(['value', 'status', 'period', 'cycle', v],
     cols.flatMap((c) => (c.samples.length ? c.samples.map((s, k) => [c.value, c.status, c.period, transient + k, s]) : [[c.value, c.status, c.period, null, null]])));

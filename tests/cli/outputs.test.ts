@@ -85,11 +85,24 @@ describe('a failed write keeps the previous outputs', () => {
   });
 });
 
-describe('a search where every trial fails', () => {
+/** Luxo with gains that blow up at dt = 0.01 s: every trial ends in a non-finite state. */
+const blowUp = () => variant(LUXO, join(tmp, 'blow.json'), (c) => {
+  for (const j of c.joints) if (j.actuator) Object.assign(j.actuator, { kp: 1e9, kd: 0 });
+});
+
+describe('degenerate results: every trial fails', () => {
+  it('period and bifurcation report the blow-up as a failure, not as a result', async () => {
+    const files = ['--creature', blowUp(), '--gait', HOP, '--dt', '0.01', '--out', join(tmp, 'blown')];
+    const p = await windup('period', ...files, '--cycles', '10', '--transient', '5');
+    expect(p.code, p.err.join('\n')).toBe(0);
+    expect(JSON.parse(p.out[0])).toMatchObject({ failed: true, period: null, reason: 'non-finite state (the simulation blew up)' });
+    const b = await windup('bifurcation', ...files, '--param', 'period', '--from', '0.3', '--to', '0.4', '--steps', '2', '--cycles', '6', '--transient', '3', '--workers', '0');
+    expect(b.code, b.err.join('\n')).toBe(0);
+    expect(JSON.parse(b.out[0]).periods.map((x: { status: string }) => x.status)).toEqual(['failed', 'failed']);
+  });
+
   it('synth: one line, exit 2, the old --out file untouched', async () => {
-    const blow = variant(LUXO, join(tmp, 'blow.json'), (c) => {
-      for (const j of c.joints) if (j.actuator) Object.assign(j.actuator, { kp: 1e9, kd: 0 });
-    });
+    const blow = blowUp();
     const out = join(tmp, 'kept-gait.json');
     writeFileSync(out, 'my previous gait');
     const r = await windup('synth', '--creature', blow, '--random', '4', '--trials', '4', '--workers', '0', '--trial-duration', '0.5', '--dt', '0.01', '--out', out);
