@@ -31,7 +31,8 @@ with event transitions (same seed and budget, synth's ensemble objective), then 
 perturbed starts, N cycles). Per creature and mode: the fraction robust by issue 8 item 3 (period 1, λ < 0,
 ensemble mean at dt/4 within 5 % of dt), the period-1 and λ < 0 counts, the verdicts, and the speeds.
 Defaults: all three creatures, 10 seeds from 1, random 100, trials 500 (synth's), members 16, cycles 120,
-one worker per core. Limits: seeds ≤ 50, random ≤ 2000, trials ≤ 5000, members ≤ 256, cycles ≤ 2000.`;
+one worker per core; nothing is written without --out or --csv. Limits: seeds ≤ 50, random ≤ 2000, trials ≤ 5000,
+members ≤ 256, cycles ≤ 2000, workers ≤ the machine's cores.`;
 
 const AGREE = 0.05;
 

@@ -16,15 +16,17 @@ commands:
   simulate --creature FILE --gait FILE [--duration S] [--dt S] [--trace FILE.csv] [--trace-every K]
            run one trial and print {distance, effort, work, steps, failed, reason} as JSON
   synth --creature FILE [--seed N] [--random N] [--keep K] [--trials N] [--strategy S] [--changes K] [--workers W] [--out GAIT] …
-           synthesise a gait; print {score, randomBestScore, trials, failedTrials, seconds, trialsPerSecond, out}
+           synthesise a gait (written to GAIT only with --out); print {score, randomBestScore, trials, failedTrials, seconds, trialsPerSecond, out}
   experiment fig6|fig7 [--out DIR] [--workers W]
-           the paper's Fig. 6 and Fig. 7 experiments on the bounder: CSV and SVG charts
+           the paper's Fig. 6 and Fig. 7 experiments on the bounder: CSV, SVG chart and JSON in DIR (default .)
   sweep --creature FILE --gait FILE --param PATH --from A --to B [--steps N] …   a parameter sweep (Figs. 11, 12)
   phase --creature FILE --gait FILE [--x VAR] [--y VAR] …                        a phase diagram (Fig. 13)
   period --creature FILE --gait FILE [--cycles N] [--var VAR] …                  period and Lyapunov exponent
   bifurcation --creature FILE --gait FILE --param PATH --from A --to B …         a bifurcation diagram (§5)
   trust --creature FILE --gait FILE [--dt S] [--members M] …                     the gait's trust verdict: robust, knife-edge, chaotic or fell
 
+Files are written to --out (default: the current directory), each whole or not at all; a command's files
+all or none. Every number has a bound (docs/cli.md); --workers is 0 (this thread) to the machine's cores.
 windup <command> --help shows a command's flags; docs/cli.md has the details.`;
 
 const COMMANDS: Record<string, { usage: string; run: (argv: readonly string[]) => string | Promise<string> }> = {

@@ -8,7 +8,7 @@ import { trustSummary } from '../analysis/trust.ts';
 import { trustReport } from './trust.ts';
 import { DEFAULT_ENSEMBLE, MAX_MEMBERS } from '../search/evaluation.ts';
 import { defaultSettings, NoRobustGaitError, STRATEGIES, synthesise, type Strategy, type SynthSettings } from '../search/synth.ts';
-import { MAX_CLI_RUNS, MAX_CLI_TRIALS, MAX_POSES, MAX_SEED } from '../limits.ts';
+import { MAX_CLI_RUNS, MAX_CLI_TRIALS, MAX_DT, MAX_DURATION, MAX_POSES, MAX_SEED, MAX_TRIAL_SECONDS, MAX_TRIAL_STEPS, MIN_DT, MIN_DURATION } from '../limits.ts';
 import { MAX_SECTION_SECONDS } from '../analysis/trust.ts';
 import { checkTrialSteps, dtFlag, integerIn, parseFlags, poseDurationFlag, positiveNumber, trialSecondsFlag, workersFlag } from './args.ts';
 import { UserError } from './errors.ts';
@@ -31,7 +31,10 @@ the durations being timeouts; docs/events.md), metric distance, fall guard off, 
 M = ${DEFAULT_ENSEMBLE.members} perturbed starts, odd ones at dt/${DEFAULT_ENSEMBLE.dtDivisor}; M ≤ ${MAX_MEMBERS}), race on, trial 4 s, the creature's dt,
 one worker per core. --objective single is the paper's one nominal trial. The result carries its trust verdict
 (robust, knife-edge, chaotic or fell: docs/analysis.md); --require robust returns the best robust gait among the
-best 8 distinct finalists, or exits 2 if none is.`;
+best 8 distinct finalists, or exits 2 if none is. The gait is written only with --out (checked before the search).
+Limits: --dt in [${MIN_DT}, ${MAX_DT}] s, --duration-per-pose in [${MIN_DURATION}, ${MAX_DURATION}] s and ≥ dt, --trial-duration ≤ ${MAX_TRIAL_SECONDS} s
+and ≤ ${MAX_TRIAL_STEPS} steps at dt/4 (the verdict's finest step), --random and --trials ≤ ${MAX_CLI_TRIALS}, --poses ≤ ${MAX_POSES},
+--workers 0 (this thread) to the machine's cores.`;
 
 const FLAGS = {
   creature: { required: true, value: 'FILE' }, seed: { value: 'N' }, random: { value: 'N' }, keep: { value: 'K' },

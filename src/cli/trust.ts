@@ -6,6 +6,7 @@ import { assessTrustWith, MAX_CYCLES, trustSettings, MAX_MEMBERS, trustRunner, t
 import type { Files } from '../analysis/parameter-path.ts';
 import { loadFiles } from './analysis-io.ts';
 import { checkTrialSteps, dtFlag, parseFlags, positiveInteger, positiveNumber, trialSecondsFlag, workersFlag } from './args.ts';
+import { MAX_DT, MAX_TRIAL_STEPS, MIN_DT, MIN_DURATION } from '../limits.ts';
 import { UserError } from './errors.ts';
 import { progressLine } from './progress.ts';
 
@@ -13,7 +14,9 @@ export const TRUST_USAGE = `usage: windup trust --creature FILE --gait FILE [--d
          [--metric distance|distance-per-effort] [--fall-guard on|off] [--max-turn DEG] [--workers W]
 Prints the gait's trust verdict as JSON: robust, knife-edge, chaotic or fell, the reasons, the period and
 Lyapunov exponent (N cycles, default 120, half dropped), the single score at dt, dt/2 and dt/4, and the mean
-± standard error, sd, min and max over M perturbed starts (default 16) at each. docs/analysis.md has the rules.`;
+± standard error, sd, min and max over M perturbed starts (default 16) at each. docs/analysis.md has the rules.
+Writes no file. Limits: --dt in [${MIN_DT}, ${MAX_DT}] s, --duration in [${MIN_DURATION}, 60] s and ≤ ${MAX_TRIAL_STEPS} steps at dt/4,
+--workers 0 (this thread) to the machine's cores (default one per core).`;
 
 const TRUST_MAX_SECONDS = 60; // a verdict's trial, s: as before (the verdict runs 3 × (M + 1) of them)
 
