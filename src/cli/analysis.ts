@@ -1,5 +1,6 @@
 // `windup sweep | phase | period | bifurcation`: the analysis views of the paper's §4–5 on the
 // command line, each writing CSV and an SVG chart and printing a JSON summary.
+import { getOwn } from '../formats/own.ts';
 import type { BifurcationColumn } from '../analysis/bifurcation.ts';
 import type { AnalysisJob, AnalysisResult } from '../analysis/analysis-job.ts';
 import { inlineAnalysis } from '../analysis/analysis-pools.ts';
@@ -120,7 +121,7 @@ export async function sweepCommand(argv: readonly string[]): Promise<string> {
   const bands = ['speed', 'effort', 'share', 'speedN', 'effortN', 'shareN'] as const;
   const ensembleHead = members > 0 ? ['members', 'up', 'fell', 'failed', ...bands.flatMap(BAND_COLUMNS)] : [];
   const csv = csvText(['value', 'status', 'distance', 'speed', 'effort', 'share', 'speedN', 'effortN', 'shareN', ...joints.map((j) => `work.${j}`), ...ensembleHead, 'reason'],
-    r.rows.map((x) => [x.value, x.status, x.distance, x.speed, x.effort, x.share, x.speedN, x.effortN, x.shareN, ...joints.map((j) => x.work[j] ?? null),
+    r.rows.map((x) => [x.value, x.status, x.distance, x.speed, x.effort, x.share, x.speedN, x.effortN, x.shareN, ...joints.map((j) => getOwn(x.work, j) ?? null),
       ...(members > 0 ? [x.ensemble?.members ?? null, x.ensemble?.up ?? null, x.ensemble?.fell ?? null, x.ensemble?.failed ?? null, ...bands.flatMap((b) => bandCells(x.ensemble?.[b]))] : []),
       x.reason]));
   const lost = r.rows.filter((x) => (x.ensemble ? !(x.ensemble.up * 2 > x.ensemble.members) : x.status !== 'ok'));

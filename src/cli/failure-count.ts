@@ -4,6 +4,7 @@
 // first trial's reason, instead of a stack trace; an error with any successful trial is not ours
 // to explain and is passed on.
 import type { Evaluator } from '../search/evaluator.ts';
+import { NoWorkingGaitError } from '../search/no-working-gait.ts';
 import { UserError } from './errors.ts';
 
 export interface Tally {
@@ -35,6 +36,7 @@ export function tallied(ev: Evaluator): { ev: Evaluator; tally: Tally } {
 
 /** `err` as a UserError when every trial so far failed; otherwise `err` itself. */
 export function allFailedError(command: string, tally: Tally, err: unknown): unknown {
+  if (err instanceof NoWorkingGaitError) return new UserError(`${command}: ${err.message.replace(/^synth: /, '')}`);
   if (err instanceof UserError || tally.trials === 0 || tally.failed < tally.trials) return err;
   const why = tally.firstReason ? ` (the first: ${tally.firstReason})` : '';
   return new UserError(`${command}: all ${tally.trials} trials failed${why}; nothing to improve: check the creature's gains and masses, or a smaller --dt`);

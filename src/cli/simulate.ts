@@ -1,5 +1,6 @@
 // `windup simulate`: one trial of a gait on a creature, scored like the app scores it, printed as
 // one line of JSON; optionally the trace CSV of DESIGN §4.
+import { setOwn } from '../formats/own.ts';
 import { parseCreatureText, parseGaitText, type CreatureFile, type GaitFile, type Result } from '../formats/index.ts';
 import { compile, compileGait, runTrial, JOINT_ACTUATED, type Model, type State } from '../sim/index.ts';
 import { MAX_DT, MAX_TRACE_ROWS, MAX_TRIAL_SECONDS, MAX_TRIAL_STEPS, MIN_DT, MIN_DURATION } from '../limits.ts';
@@ -93,7 +94,8 @@ export function simulate(creature: CreatureFile, gait: GaitFile, options: Simula
     onSample: trace && sampler ? (s) => trace.row(sampler.row(s)) : undefined,
   });
   const work: Record<string, number> = {};
-  for (const j of creature.joints) work[j.name] = result.work[model.jointBody.get(j.name)!];
+  // setOwn: a joint named "__proto__" is a key of the output like any other (names are data).
+  for (const j of creature.joints) setOwn(work, j.name, result.work[model.jointBody.get(j.name)!]);
   return { distance: result.distance, effort: result.effort, work, steps: result.steps, failed: result.failed, reason: result.reason };
 }
 

@@ -4,6 +4,7 @@
 // Each run starts from its own random gait (the best of `startRandom` random gaits drawn for that
 // run), the same start for every line, so lines differ only by the optimiser. The optimisers beyond
 // the paper (annealing, CMA-ES, (1+λ)) run as extra lines on the same starts.
+import { NoWorkingGaitError } from './no-working-gait.ts';
 import type { CreatureFile } from '../formats/types.ts';
 import { compile } from '../sim/model.ts';
 import { DEFAULT_ENSEMBLE, Evaluation, type EvalJob } from './evaluation.ts';
@@ -80,6 +81,9 @@ export async function runExperiment(ev: Evaluator, creature: CreatureFile, spec:
   // One random phase per run, seeded by the run, so every line of run r starts from the same gait.
   const starts = await Promise.all(Array.from({ length: spec.runs }, (_, r) =>
     generateAndTest(ev, space, startRandom, 1, base.seed * 1000 + r, { signal: options.signal })));
+  starts.forEach((st, r) => {
+    if (st.modes.length === 0) throw new NoWorkingGaitError(`run ${r + 1}: all ${startRandom} random starting gaits failed; nothing to improve (try another --seed)`);
+  });
   const total = spec.runs * spec.lines.length * spec.trials;
   let done = 0;
   const jobs = spec.lines.flatMap((line) => Array.from({ length: spec.runs }, (_, r) => ({ line, r })));

@@ -2,6 +2,7 @@
 // optimiser) from the best distinct random modes, then the trust verdict of the result (with
 // `requireRobust`: of the best finalists until one is robust), then a gait file with provenance.
 // Every setting, default and unit is here; the CLI and the app only fill them in.
+import { NoWorkingGaitError } from './no-working-gait.ts';
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
 import { APP_VERSION } from '../version.ts';
 import { cmaesSearch } from './cmaes-search.ts';
@@ -92,7 +93,7 @@ export async function synthesise(ev: Evaluator, creature: CreatureFile, s: Synth
 
   const phase1 = await generateAndTest(ev, space, s.random, Math.max(s.keep, s.restarts), s.seed,
     { signal, onProgress: (done, total) => onProgress?.({ phase: 'random', done, total }) });
-  if (phase1.modes.length === 0) throw new Error(`synth: all ${s.random} random gaits failed; nothing to improve`);
+  if (phase1.modes.length === 0) throw new NoWorkingGaitError(`synth: all ${s.random} random gaits failed; nothing to improve`);
   const randomBestScore = phase1.modes[0].score;
 
   const runs = s.restarts;

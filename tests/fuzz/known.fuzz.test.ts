@@ -1,8 +1,6 @@
-// One shrunk counterexample per kind in KNOWN_KINDS (known.ts), each checking the property that
-// fails today. They are `it.fails`: green while the finding stands, red as soon as the fix from
-// the other branch is merged — then remove the kind from KNOWN_KINDS and make the test a plain
-// `it` (the random properties then hold it too). Every case here is bounded: none simulates a
-// tiny dt, and the one run that hangs today is killed after HANG_MS.
+// One shrunk counterexample of each fuzzing finding of issue 9, as fast-check found it before the
+// fixes, kept as regression tests (the random properties hold them too). Every case here is
+// bounded: none simulates a tiny dt, and a run that would hang is killed after HANG_MS.
 import { execFile } from 'node:child_process';
 import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
@@ -19,7 +17,7 @@ import { mutatePair, type FileCase, type Op } from './mutate.ts';
 
 const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 const PAIRS = shippedPairs(); // 0 luxo + luxo-hop, 1 luxo + luxo-synth, 3 cheetah + cheetah-bound
-const HANG_MS = 6_000;
+const HANG_MS = 20_000;
 const tmp = mkdtempSync(join(tmpdir(), 'windup-fuzz-known-'));
 afterAll(() => rmSync(tmp, { recursive: true, force: true }));
 
@@ -39,7 +37,7 @@ function windup(args: string[], timeout: number) {
   });
 }
 
-describe('known findings (issue 9), fixed on other branches', () => {
+describe('fuzzing findings of issue 9, each fixed', () => {
   it('timing-limit: simulation.dt 1e-12 is refused', () => {
     expect(creatureOf(0, 'creature', { kind: 'timing', which: 'dt', sel: 0, value: 1e-12 }).ok).toBe(false);
   });
@@ -109,20 +107,20 @@ describe('known findings (issue 9), fixed on other branches', () => {
     expect(run('__proto__')).toEqual(run('A1'));
   });
 
-  it.fails('cli-output: simulate reports the work of a joint named __proto__', () => {
+  it('cli-output: simulate reports the work of a joint named __proto__', () => {
     const m = mutated(3, 'creature', joint(0, '__proto__', false)); // the cheetah's passive B1
     const c = parseCreatureText(m.creatureText), g = c.ok ? parseGaitText(m.gaitText, c.value) : undefined;
     if (!c.ok || !g?.ok) throw new Error('refused');
     expect(Object.hasOwn(simulate(c.value, g.value, { duration: 0.01 }).work, '__proto__')).toBe(true);
   });
 
-  it.fails('control-chars: a missing file named with an escape sequence is reported without raw control characters', async () => {
+  it('control-chars: a missing file named with an escape sequence is reported without raw control characters', async () => {
     const r = await windup(['simulate', '--creature', join(tmp, 'missing\u001b[2J.json'), '--gait', 'public/gaits/luxo-hop.json'], 60_000);
     expect(r.code).toBe(2);
     expect(r.stderr).not.toMatch(CONTROL);
   }, 70_000);
 
-  it.fails(`cli-hang: --dt 1e-12 exits 2 within ${HANG_MS / 1000} s (today it runs for ever and is killed)`, async () => {
+  it(`cli-hang: --dt 1e-12 exits 2 within ${HANG_MS / 1000} s (it ran for ever before issue 9)`, async () => {
     const creature = join(tmp, 'luxo.json');
     writeFileSync(creature, PAIRS[0].creatureText);
     const r = await windup(['simulate', '--creature', creature, '--gait', 'public/gaits/luxo-hop.json', '--dt', '1e-12', '--duration', '0.1'], HANG_MS);

@@ -1,15 +1,10 @@
-// Findings of issue 9 that are fixed on other branches (src/formats, src/sim, src/cli, src/ui):
-// until they are merged, the fuzz properties count a violation of these kinds instead of failing.
-// The coordinator empties this list after the merge (FUZZ_STRICT=1 ignores it already), and
-// known.fuzz.test.ts holds one shrunk counterexample of each as `it.fails`, which turns red as
-// soon as the fix is in, as a reminder to remove the kind here and make it a plain `it`.
+// Kinds of violation the fuzz properties tolerate (count, not fail). Empty: every finding of issue 9
+// is fixed, and known.fuzz.test.ts keeps one shrunk counterexample of each as a regression test.
+// A new finding that cannot be fixed at once goes here with the issue that will fix it, and its
+// counterexample into known.fuzz.test.ts as `it.fails` (red as soon as the fix lands).
 import type { Figures, Kind, Violation } from './checks.ts';
 
-export const KNOWN_KINDS: readonly Kind[] = [
-  'cli-hang', // src/cli + src/formats: --dt 1e-12 runs for ever, /dev/zero is read without end (findings 1, 5)
-  'cli-output', // src/cli: `work[j.name] = …` drops a joint named __proto__ (finding 7)
-  'control-chars', // src/cli: names, paths and flags reach stderr unescaped (finding 8)
-];
+export const KNOWN_KINDS: readonly Kind[] = [];
 
 const ALL: readonly Kind[] = ['throw', 'stack-overflow', 'error-format', 'too-many-problems', 'timing-limit', 'size-limit', 'depth-limit',
   'non-finite-success', 'round-trip', 'names-not-data', 'storage-changed', 'cli-exit', 'cli-hang', 'cli-output', 'control-chars'];
