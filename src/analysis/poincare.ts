@@ -51,7 +51,17 @@ export function poincareSection(m: Model, ctrl: Controller, cycles: number, read
       out.reason = `non-finite state at t = ${s.t.toFixed(3)} s`;
       break;
     }
-    if (s.ctrlCycles !== before) { record(); cycleStart = k; }
+    if (s.ctrlCycles !== before) {
+      // Checked at every sample too (not only every 1000 steps), so a short section that blows up
+      // never returns NaN samples as a success.
+      if (!finiteState(m, s)) {
+        out.failed = true;
+        out.reason = `non-finite state at t = ${s.t.toFixed(3)} s`;
+        break;
+      }
+      record();
+      cycleStart = k;
+    }
     else if (k - cycleStart > bound) {
       out.failed = true;
       out.reason = `no control cycle completed within ${bound} steps (t = ${s.t.toFixed(3)} s)`;
@@ -64,4 +74,9 @@ export function poincareSection(m: Model, ctrl: Controller, cycles: number, read
     }
   }
   return out;
+}
+
+function finiteState(m: Model, s: State): boolean {
+  for (let i = 0; i < m.nDof; i++) if (!Number.isFinite(s.q[i]) || !Number.isFinite(s.qd[i])) return false;
+  return true;
 }
