@@ -3,11 +3,14 @@
 import { terminalSafe } from './terminal.ts';
 
 export class UserError extends Error {
-  constructor(message: string) {
+  /** Further problems, one line each, printed after the message (a file's other problems). */
+  readonly more: readonly string[];
+  constructor(message: string, more: readonly string[] = []) {
     // One line whatever the source of the text, and safe for a terminal: a file or joint name can
     // carry newlines, CRs or escape sequences; they are shown as `\n`, `\r`, `\x1b`.
     super(terminalSafe(message.trim()));
     this.name = 'UserError';
+    this.more = more.map((l) => terminalSafe(l.trim()));
   }
 }
 

@@ -72,6 +72,7 @@ export async function main(argv: readonly string[], io: Io): Promise<number> {
   } catch (err) {
     if (err instanceof UserError) {
       io.err(terminalSafe(err.message));
+      for (const line of err.more) io.err(terminalSafe(line));
       return 2;
     }
     throw err;

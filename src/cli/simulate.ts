@@ -130,9 +130,10 @@ function readText(file: string, flag: string): string {
   return readInputText(file, flag);
 }
 
-/** `luxo.json: joints[1].actuator.kp: must be ≥ 0 (+2 more)`. */
+/** One line per problem, each naming the file: `luxo.json: joints[1].actuator.kp: must be ≥ 0`.
+ *  The loaders list at most MAX_PROBLEMS_SHOWN, most telling first, then `… and K more problems`. */
 function unwrap<T>(file: string, r: Result<T>): T {
   if (r.ok) return r.value;
-  const more = r.errors.length > 1 ? ` (+${r.errors.length - 1} more)` : '';
-  throw new UserError(`${file}: ${r.errors[0] ?? 'invalid'}${more}`);
+  const [first = 'invalid', ...rest] = r.errors;
+  throw new UserError(`${file}: ${first}`, rest.map((e) => `${file}: ${e}`));
 }

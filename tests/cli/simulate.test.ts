@@ -176,12 +176,15 @@ describe('windup usage and user errors', () => {
     expectUserError(windup('simulate', '--creature', path, '--gait', GAIT), `${path}: joints[1].actuator.kp: must be ≥ 0`);
   });
 
-  it('several errors: the first and a count', () => {
+  it('several errors: one line each, naming the file and the field', () => {
     const path = variant(CREATURE, 'two-errors.json', (c) => {
       c.joints[0].actuator.kd = -1;
       c.joints[1].actuator.kp = -1;
     });
-    expectUserError(windup('simulate', '--creature', path, '--gait', GAIT), `${path}: joints[0].actuator.kd: must be ≥ 0 (+1 more)`);
+    const r = windup('simulate', '--creature', path, '--gait', GAIT);
+    expect(r.code).toBe(2);
+    expect(r.stdout).toBe('');
+    expect(r.stderr.trimEnd().split('\n')).toEqual([`${path}: joints[0].actuator.kd: must be ≥ 0`, `${path}: joints[1].actuator.kp: must be ≥ 0`]);
   });
 
   it('a gait pose out of range', () => {
