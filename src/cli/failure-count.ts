@@ -36,8 +36,10 @@ export function tallied(ev: Evaluator): { ev: Evaluator; tally: Tally } {
 
 /** `err` as a UserError when every trial so far failed; otherwise `err` itself. */
 export function allFailedError(command: string, tally: Tally, err: unknown): unknown {
-  if (err instanceof NoWorkingGaitError) return new UserError(`${command}: ${err.message.replace(/^synth: /, '')}`);
-  if (err instanceof UserError || tally.trials === 0 || tally.failed < tally.trials) return err;
+  if (err instanceof UserError) return err;
+  // Some trials worked, but one run had nothing to start from (an experiment's run whose random starts all failed).
+  if (err instanceof NoWorkingGaitError && tally.failed < tally.trials) return new UserError(`${command}: ${err.message.replace(/^synth: /, '')}`);
+  if (tally.trials === 0 || tally.failed < tally.trials) return err;
   const why = tally.firstReason ? ` (the first: ${tally.firstReason})` : '';
   return new UserError(`${command}: all ${tally.trials} trials failed${why}; nothing to improve: check the creature's gains and masses, or a smaller --dt`);
 }

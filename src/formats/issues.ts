@@ -4,6 +4,7 @@
 // `push(...all)` (which overflows the stack), and at most MAX_PROBLEMS_SHOWN are printed, root
 // causes before the problems that follow from them.
 import type { z } from 'zod';
+import { escapeControls } from './escape.ts';
 import { MAX_FILE_BYTES, MAX_JSON_DEPTH, MAX_NAME_LENGTH, MAX_PROBLEMS_SHOWN } from '../limits.ts';
 import { closest } from './suggest.ts';
 import { jsonTextDepth } from './depth.ts';
@@ -132,11 +133,8 @@ export function toResult<T>(issues: readonly Issue[], value: () => T, label?: st
 }
 
 /** A problem is one line whatever the file's names hold: line breaks and other control characters
- *  in a key or a quoted name are shown escaped (\r, \n, \u001b), never as themselves. */
-export function oneLine(line: string): string {
-  return line.replace(/[\u0000-\u001f\u007f-\u009f\u2028\u2029]/g, (c) =>
-    c === '\n' ? '\\n' : c === '\r' ? '\\r' : c === '\t' ? '\\t' : `\\u${c.charCodeAt(0).toString(16).padStart(4, '0')}`);
-}
+ *  in a key or a quoted name are shown escaped (`\r`, `\n`, `\x1b`), never as themselves. */
+export const oneLine = (line: string): string => escapeControls(line);
 
 /** Root causes before follow-ons, then natural order: numbers zero-padded, so that joints[2]
  *  sorts before joints[10] in a plain (locale-free) string comparison. */

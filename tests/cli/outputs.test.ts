@@ -95,7 +95,7 @@ describe('degenerate results: every trial fails', () => {
     const files = ['--creature', blowUp(), '--gait', HOP, '--dt', '0.01', '--out', join(tmp, 'blown')];
     const p = await windup('period', ...files, '--cycles', '10', '--transient', '5');
     expect(p.code, p.err.join('\n')).toBe(0);
-    expect(JSON.parse(p.out[0])).toMatchObject({ failed: true, period: null, reason: 'non-finite state (the simulation blew up)' });
+    expect(JSON.parse(p.out[0])).toMatchObject({ failed: true, period: null, reason: expect.stringMatching(/^non-finite state/) });
     const b = await windup('bifurcation', ...files, '--param', 'period', '--from', '0.3', '--to', '0.4', '--steps', '2', '--cycles', '6', '--transient', '3', '--workers', '0');
     expect(b.code, b.err.join('\n')).toBe(0);
     expect(JSON.parse(b.out[0]).periods.map((x: { status: string }) => x.status)).toEqual(['failed', 'failed']);

@@ -36,7 +36,7 @@ describe('windup trust', () => {
     expect(ra.cost.steps).toBe(lib.cost.steps);
   });
 
-  it('refuses bad input with one line naming the flag', () => {
+  it('refuses bad input with one line naming the flag, or one per problem naming the file', () => {
     const badGait = join(tmp, 'bad.json');
     writeFileSync(badGait, '{"format": "windup-gait/1"');
     const cases = [
@@ -53,8 +53,11 @@ describe('windup trust', () => {
     for (const [flags, message] of cases) {
       const r = windup('trust', ...flags);
       expect(r.code, message).toBe(2);
-      expect(r.stderr.trim().split('\n')).toHaveLength(1);
-      expect(r.stderr).toContain(message);
+      const lines = r.stderr.trim().split('\n');
+      // A flag: one line. A file: one line per problem (at most 20 + "… and K more"), each naming it.
+      if (message.endsWith('.json')) expect(lines.length).toBeLessThanOrEqual(21);
+      else expect(lines).toHaveLength(1);
+      for (const l of lines) expect(l).toContain(message);
     }
   });
 });

@@ -16,11 +16,12 @@ import { useServedApp } from './served-app.ts';
 const env = useServedApp();
 
 const creature = JSON.parse(readFileSync('public/creatures/luxo.json', 'utf8'));
-// 4-s trials (~0.1 s each): the batch is still running when the worker closes itself.
+// 20-s trials (~70 ms each on a free core, 24 of them over 2 workers): the batch is still running
+// when the worker closes itself 300 ms in, however fast the machine (4-s trials were over first).
 const job: EvalJob = { creature, space: { nState: 3, interpolation: 'hold', duration: 0.12, timing: 'fixed' },
-  trial: { duration: 4, metric: 'distance', fallGuard: false } };
+  trial: { duration: 20, metric: 'distance', fallGuard: false } };
 const space = makeSpace(compile(creature), job.space);
-const points = Array.from({ length: 16 }, (_, i) => Array.from(randomPoint(space, stream(11, 'random', i))));
+const points = Array.from({ length: 24 }, (_, i) => Array.from(randomPoint(space, stream(11, 'random', i))));
 
 describe('Web Worker pool watchdog', () => {
   it('a worker that calls self.close() mid-batch costs one trial (timed out), not the batch', async () => {
