@@ -3,6 +3,8 @@ import { centreOfMass, compileGait, createState, runTrial, step, updateKinematic
 import { loadShipped } from '../shipped.ts';
 
 const shipped = loadShipped();
+// m in 4 s: the runners (cheetah, bounder, trotter) go at least 1 m; the small toys less (docs/creatures.md).
+const MIN_DISTANCE: Record<string, number> = { luxo: 0.15, inchworm: 0.1 };
 
 describe.each(shipped.map((s) => [s.name, s] as const))('shipped creature %s', (name, { model, gait }) => {
   it('stands still at rest: settled within 0.5 s, no creep', () => {
@@ -32,7 +34,7 @@ describe.each(shipped.map((s) => [s.name, s] as const))('shipped creature %s', (
   it('its shipped gait moves it forward without failing', () => {
     const r = runTrial(model, compileGait(model, gait));
     expect(r.failed).toBe(false);
-    expect(r.distance).toBeGreaterThan(name === 'luxo' ? 0.15 : 1);
+    expect(r.distance).toBeGreaterThan(MIN_DISTANCE[name] ?? 1);
   });
 });
 
