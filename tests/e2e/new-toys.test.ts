@@ -8,7 +8,7 @@ import { distance, openApp, SCREENSHOTS, stats, untilSimTime } from './helpers.t
 import { useServedApp } from './served-app.ts';
 
 const env = useServedApp();
-const TOYS = ['inchworm', 'pogo', 'biped', 'trotter'];
+const TOYS = ['inchworm', 'pogo', 'biped', 'trotter', 'snake'];
 
 describe('the new toys in the app', () => {
   it('each loads from the creature menu, is drawn whole and moves when played', async () => {

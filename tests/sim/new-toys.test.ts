@@ -8,7 +8,7 @@ import { readFileSync } from 'node:fs';
 import { parseCreatureText, parseGaitText } from '../../src/formats/index.ts';
 import { compile, compileGait, createState, runTrial, step, updateKinematics } from '../../src/sim/index.ts';
 
-const TOYS = ['inchworm', 'pogo', 'biped', 'trotter'];
+const TOYS = ['inchworm', 'pogo', 'biped', 'trotter', 'snake'];
 const STAND_SECONDS = 2;
 const STAND_ROOT_MOVE = 1e-3; // m: the root's origin moves less than a millimetre while it stands
 

@@ -4,7 +4,7 @@ import { loadShipped } from '../shipped.ts';
 
 const shipped = loadShipped();
 // m in 4 s: the cheetah and the bounder go at least 1 m; the smaller and calmer toys less (docs/creatures.md).
-const MIN_DISTANCE: Record<string, number> = { luxo: 0.15, inchworm: 0.1, trotter: 0.5, pogo: 0.1, biped: 0.1 };
+const MIN_DISTANCE: Record<string, number> = { luxo: 0.15, inchworm: 0.1, trotter: 0.5, pogo: 0.1, biped: 0.1, snake: 0.1 };
 
 describe.each(shipped.map((s) => [s.name, s] as const))('shipped creature %s', (name, { model, gait }) => {
   it('stands still at rest: settled within 0.5 s, no creep', () => {
