@@ -1,7 +1,8 @@
 // The creature panel: load a creature or gait file, edit the creature as JSON with live
 // validation (errors name the field), and sliders for physical parameters (passive joints' kp and
 // kd, link masses, ground friction and stiffness). A bad file or bad JSON never replaces the work.
-import { parseCreatureText, serialiseCreature } from '../formats/index.ts';
+import { decodeFileBytes, parseCreatureText, serialiseCreature } from '../formats/index.ts';
+import { MAX_FILE_BYTES } from '../limits.ts';
 import type { CreatureFile } from '../formats/types.ts';
 import { h } from './dom.ts';
 import { fitGait } from './fit-gait.ts';
@@ -51,7 +52,9 @@ export function initCreaturePanel(root: HTMLElement, ctx: AppContext): void {
     if (big) { errors.show('import', [`${f.name} was not loaded; your work is unchanged:`, `  ${big}`]); return; }
     let r: ReturnType<typeof docFromText>;
     try {
-      r = docFromText(await f.text(), store.doc);
+      // Strict UTF-8: a damaged file is refused, never read with U+FFFD standing in for its bytes.
+      const text = decodeFileBytes(new Uint8Array(await f.slice(0, MAX_FILE_BYTES + 1).arrayBuffer()));
+      r = text.ok ? docFromText(text.value, store.doc) : text;
     } catch (e) {
       r = { ok: false, errors: [`cannot read the file (${e instanceof Error ? e.message : String(e)})`] };
     }

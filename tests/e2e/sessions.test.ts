@@ -1,6 +1,7 @@
 // Browser tests of the autosave's sessions (issue 9): two tabs of one browser never overwrite each
 // other; a share link opens over the saved session as one undoable step, a bad one changes nothing
 // stored; an entry that cannot be restored is kept aside, offered as a download, and survives edits.
+import { readFileSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
@@ -255,6 +256,28 @@ describe('imports over the file limit in Chromium', () => {
       await page.waitForTimeout(600);
       const states = (x: Record<string, string>) => Object.values(x).map((v) => JSON.stringify(JSON.parse(v).state));
       expect(states(await stored(page))).toEqual(states(before)); // only the open panel (ui) may have been saved
+      expect(a.problems).toEqual([]);
+    } finally {
+      await a.close();
+    }
+  }, 60_000);
+});
+
+describe('a file that is not UTF-8', () => {
+  it('is refused with the offset of the bad byte, the work kept (never read with U+FFFD in a name)', async () => {
+    const a = await openApp(env.browser(), env.url());
+    try {
+      const { page } = a;
+      await setA2(page, -90);
+      const work = await doc(page);
+      const text = readFileSync('public/creatures/luxo.json');
+      const at = text.indexOf('"Luxo"') + 2;
+      const bytes = Buffer.concat([text.subarray(0, at), Buffer.from([0xff]), text.subarray(at)]);
+      await page.getByRole('tab', { name: 'Creature' }).click();
+      await page.getByTestId('import-file').setInputFiles({ name: 'latin1.json', mimeType: 'application/json', buffer: bytes });
+      await page.waitForFunction(() => /latin1\.json/.test(document.querySelector('[data-testid="errors"]')!.textContent ?? ''));
+      expect(await page.getByTestId('errors').textContent()).toContain(`not UTF-8 text (byte 0xff at offset ${at}); save the file as UTF-8`);
+      expect(await doc(page)).toEqual(work);
       expect(a.problems).toEqual([]);
     } finally {
       await a.close();
