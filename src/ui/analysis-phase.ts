@@ -1,6 +1,7 @@
 // Phase diagrams and periodicity (paper Fig. 13, §5): a 20-s run or a few hundred control cycles
 // take 0.1–1 s, so they run in a small dedicated worker (analysis-phase.worker.ts); the same
 // functions run inline where workers are unavailable. Stale answers are dropped.
+import { WORKER_TASK_TIMEOUT_MS } from '../limits.ts';
 import type { Files } from '../analysis/parameter-path.ts';
 import { phaseTrace, type PhaseTrace } from '../analysis/phase.ts';
 import { poincareSection } from '../analysis/poincare.ts';
@@ -74,6 +75,17 @@ export function makePhaseClient(): (r: PhaseRequest) => Promise<PhaseReply | nul
     }
     waiting.clear();
   });
+  // Watchdog: a request not answered within WORKER_TASK_TIMEOUT_MS (a hung worker, or one that
+  // closed without an event) fails with that reason, the worker is dropped, and later requests run
+  // in this thread (bounded by the input limits, as every trial is).
+  const timedOut = (id: number) => {
+    if (!waiting.has(id)) return;
+    worker?.terminate();
+    worker = null;
+    const reason = new Error(`analysis worker timed out after ${WORKER_TASK_TIMEOUT_MS / 1000} s`);
+    for (const [, w] of waiting) w.reject(reason);
+    waiting.clear();
+  };
   return (req) => new Promise((resolve, reject) => {
     const id = next++;
     latest[req.kind] = id;
@@ -83,5 +95,6 @@ export function makePhaseClient(): (r: PhaseRequest) => Promise<PhaseReply | nul
     }
     waiting.set(id, { kind: req.kind, resolve, reject, req });
     worker.postMessage({ id, req });
+    setTimeout(() => timedOut(id), WORKER_TASK_TIMEOUT_MS);
   });
 }

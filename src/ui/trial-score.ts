@@ -4,6 +4,7 @@
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
 import { compile, compileGait, runTrial, type TrialResult } from '../sim/index.ts';
 import { scoreOf, type TrialSettings } from '../search/evaluation.ts';
+import { WORKER_TASK_TIMEOUT_MS } from '../limits.ts';
 
 export const TRIAL_SECONDS = 4;
 
@@ -33,13 +34,24 @@ export function makeScorer(show: (r: Score | null) => void, delayMs = 60): (c: C
   }
   let latest = 0;
   let last: [CreatureFile, GaitFile] | null = null;
+  // Watchdog: a worker that never answers (hung, or closed without an event) is dropped for the
+  // inline fallback after WORKER_TASK_TIMEOUT_MS, as the pools do; the request in flight is redone.
+  let watchdog: ReturnType<typeof setTimeout> | null = null;
+  const giveUp = () => {
+    watchdog = null;
+    worker?.terminate();
+    worker = null; // fall back to scoring inline from now on, starting with the request in flight
+    if (last) show(scoreGait(...last));
+  };
   worker?.addEventListener('message', (e: MessageEvent<Score & { id: number }>) => {
-    if (e.data.id === latest) show(e.data);
+    if (e.data.id !== latest) return;
+    if (watchdog) { clearTimeout(watchdog); watchdog = null; }
+    show(e.data);
   });
   worker?.addEventListener('error', (e) => {
     e.preventDefault();
-    worker = null; // fall back to scoring inline from now on, starting with the request in flight
-    if (last) show(scoreGait(...last));
+    if (watchdog) clearTimeout(watchdog);
+    giveUp();
   });
   let timer: ReturnType<typeof setTimeout> | null = null;
   return (c, g) => {
@@ -50,7 +62,11 @@ export function makeScorer(show: (r: Score | null) => void, delayMs = 60): (c: C
     // A short quiet period first: a slider drag sends many edits, only the last one matters.
     timer = setTimeout(() => {
       timer = null;
-      if (worker) worker.postMessage({ id, creature: c, gait: g });
+      if (worker) {
+        worker.postMessage({ id, creature: c, gait: g });
+        if (watchdog) clearTimeout(watchdog);
+        watchdog = setTimeout(giveUp, WORKER_TASK_TIMEOUT_MS);
+      }
       else if (id === latest) show(scoreGait(c, g));
     }, delayMs);
   };
