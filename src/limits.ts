@@ -81,3 +81,19 @@ export const MAX_SEED = 0xffff_ffff;
 /** Points of one analysis chart and rows of its CSV (phase samples, bifurcation samples): both are
  *  built in memory, so this keeps them far below a string's maximum length. */
 export const MAX_CHART_POINTS = 1_000_000;
+
+/** The pose editor's bounds on a state's duration, tighter than a file's (MIN_DURATION…MAX_DURATION):
+ *  at least EDITOR_MIN_DURATION_STEPS time steps and EDITOR_MIN_DURATION s (a state of a few steps
+ *  is the shortest whose pose the PD servos can act on), at most EDITOR_MAX_DURATION s. */
+export const EDITOR_MIN_DURATION_STEPS = 10;
+export const EDITOR_MIN_DURATION = 1e-3;
+export const EDITOR_MAX_DURATION = 10;
+/** What a person edits and reads: angles in steps of 10^-EDITOR_ANGLE_DECIMALS deg, durations in
+ *  steps of 10^-EDITOR_MS_DECIMALS ms. A search's gaits keep full precision (exact replay). */
+export const EDITOR_ANGLE_DECIMALS = 2;
+export const EDITOR_MS_DECIMALS = 2;
+/** Keyboard on the live view: a nudge of the selected joint, deg (Shift: the large one), and the
+ *  velocity change of an arrow-key push, m/s (about what a 60-px drag gives a Luxo-sized toy). */
+export const NUDGE_DEG = 1;
+export const NUDGE_LARGE_DEG = 10;
+export const KEY_PUSH_SPEED = 0.3;

@@ -1,8 +1,12 @@
 // What the pose-graph editor accepts from a number field, kept apart from the DOM so it can be
 // tested in Node: a value is clamped into its range (and the field then shows what was applied),
 // an empty or non-numeric field is refused (the old value comes back), and each state's duration
-// lies between a floor of max(1 ms, 10 steps) and a ceiling of 10 s.
+// lies between a floor of a few time steps (EDITOR_MIN_DURATION_STEPS, and EDITOR_MIN_DURATION)
+// and a ceiling of EDITOR_MAX_DURATION. What a person types is stored rounded to what a field
+// shows (0.01° and 0.01 ms), so a field always shows exactly the stored number; a search's gait
+// keeps its full precision (its recorded score replays bit for bit) and its fields say "≈".
 import type { CreatureFile, GaitFile, TransitionEvent } from '../formats/types.ts';
+import { EDITOR_ANGLE_DECIMALS, EDITOR_MAX_DURATION, EDITOR_MIN_DURATION, EDITOR_MIN_DURATION_STEPS, EDITOR_MS_DECIMALS } from '../limits.ts';
 
 export type Parsed = { ok: true; value: number; clamped: boolean } | { ok: false };
 
@@ -15,18 +19,57 @@ export function parseField(raw: string, min: number, max: number): Parsed {
   return { ok: true, value: c, clamped: c !== v };
 }
 
-/** A state's duration (or timeout) may not be shorter than 10 steps (nor 1 ms), nor longer than 10 s. */
-export const MAX_STATE_SECONDS = 10;
-export function durationLimits(creature: CreatureFile): [number, number] {
-  return [Math.max(1e-3, 10 * creature.simulation.dt), MAX_STATE_SECONDS];
+/** v to d decimals: an integer over a power of ten, so the result is the double nearest the decimal
+ *  (the one its literal would give) and String() prints exactly that decimal. */
+export const roundTo = (v: number, d: number): number => Math.round(v * 10 ** d) / 10 ** d;
+
+/** An angle a person set (typed, dragged, nudged), as stored: 0.01°. */
+export const userAngle = (deg: number): number => roundTo(deg, EDITOR_ANGLE_DECIMALS);
+/** A duration a person typed, in ms, as stored in seconds: 0.01 ms = 1e-5 s. */
+export const userSeconds = (ms: number): number => roundTo(ms / 1000, EDITOR_MS_DECIMALS + 3);
+
+/** How a stored number is shown in its field: the text, and whether it is exactly the stored value
+ *  (reading the text back gives the same double); not exact only for a search's full-precision gait. */
+export interface Shown { text: string; exact: boolean }
+export function showAngle(deg: number): Shown {
+  const r = userAngle(deg);
+  return { text: String(r), exact: r === deg };
+}
+export function showMs(seconds: number): Shown {
+  const text = String(roundTo(seconds * 1000, EDITOR_MS_DECIMALS));
+  return { text, exact: userSeconds(Number(text)) === seconds };
 }
 
-/** Period T scaled to `T` seconds: every duration keeps its share, within the limits. */
+/** An angle typed into a field: clamped into [min, max] and rounded to 0.01° (rounding never leaves
+ *  the range: the joint ranges are whole degrees in practice, and the clamp is applied again). */
+export function parseAngle(raw: string, min: number, max: number): Parsed {
+  const p = parseField(raw, min, max);
+  if (!p.ok) return p;
+  return { ok: true, value: Math.min(max, Math.max(min, userAngle(p.value))), clamped: p.clamped };
+}
+
+/** A state's duration (or timeout), s: at least EDITOR_MIN_DURATION_STEPS steps and
+ *  EDITOR_MIN_DURATION (rounded up to the 0.01 ms a field shows), at most EDITOR_MAX_DURATION.
+ *  Both lie inside a file's MIN_DURATION…MAX_DURATION, and the floor is ≥ one step. */
+export function durationLimits(creature: CreatureFile): [number, number] {
+  const floor = Math.max(EDITOR_MIN_DURATION, EDITOR_MIN_DURATION_STEPS * creature.simulation.dt);
+  const q = 10 ** (EDITOR_MS_DECIMALS + 3);
+  return [Math.ceil(floor * q - 1e-6) / q, EDITOR_MAX_DURATION];
+}
+
+/** A duration typed in ms, clamped into the limits and stored rounded to 0.01 ms. */
+export function parseDurationMs(raw: string, [lo, hi]: [number, number]): Parsed {
+  const p = parseField(raw, lo * 1000, hi * 1000);
+  if (!p.ok) return p;
+  return { ok: true, value: Math.min(hi, Math.max(lo, userSeconds(p.value))), clamped: p.clamped };
+}
+
+/** Period T scaled to `T` seconds: every duration keeps its share, rounded to 0.01 ms, within the limits. */
 export function scaleDurations(durations: readonly number[], T: number, [lo, hi]: [number, number]): { durations: number[]; clamped: boolean } {
   const old = durations.reduce((a, b) => a + b, 0);
   let clamped = false;
   const out = durations.map((x) => {
-    const v = Math.round(((x * T) / old) * 1e6) / 1e6;
+    const v = userSeconds((x * T * 1000) / old);
     const c = Math.min(hi, Math.max(lo, v));
     if (c !== v) clamped = true;
     return c;

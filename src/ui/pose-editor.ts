@@ -2,15 +2,24 @@
 // and number fields bounded by each joint's range, its duration, how it ends (timed, or on a
 // contact event with the duration as timeout), add / remove / reorder states, hold / linear and
 // the period T (which scales every duration). All edits go through the store. Typed numbers are
-// clamped (the field and slider then show what was applied) and empty ones refused (editor-input.ts).
+// clamped (the field and slider then show what was applied), empty ones refused, and stored rounded
+// to what the field shows (editor-input.ts); a search's full-precision number is marked "≈".
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
+import { EDITOR_ANGLE_DECIMALS, EDITOR_MIN_DURATION_STEPS, NUDGE_DEG, NUDGE_LARGE_DEG } from '../limits.ts';
 import { h } from './dom.ts';
-import { durationLimits, eventFromKey, eventKey, eventLabel, eventOptions, parseField, scaleDurations, setEvent, setEvents } from './editor-input.ts';
+import { durationLimits, eventFromKey, eventKey, eventLabel, eventOptions, parseAngle, parseDurationMs, parseField, scaleDurations, setEvent, setEvents, showAngle, showMs, type Shown } from './editor-input.ts';
 import { drawPoseGraph } from './pose-graph.ts';
 import type { Store } from './store.ts';
 
-const round = (v: number, d = 3) => Math.round(v * 10 ** d) / 10 ** d;
-const ms = (s: number) => String(round(s * 1000, 3));
+const ms = (s: number) => showMs(s).text;
+const FULL_NOTE = 'shown rounded; the gait keeps the search\'s full-precision value so that its recorded score replays exactly (editing it stores the rounded number)';
+
+/** Puts a stored number into a field: its text, and a "≈" mark with the full value when rounded. */
+function showIn(field: HTMLInputElement, shown: Shown, full: number, unit: string, focused: boolean): void {
+  if (!focused && field.value !== shown.text) field.value = shown.text;
+  field.classList.toggle('approx', !shown.exact);
+  field.title = shown.exact ? '' : `${full}${unit}: ${FULL_NOTE}`;
+}
 
 export class PoseEditor {
   selected = 0;
@@ -24,6 +33,7 @@ export class PoseEditor {
   private readonly end: HTMLSelectElement;
   private readonly durationLabel: HTMLSpanElement;
   private readonly message: HTMLParagraphElement;
+  private readonly note: HTMLParagraphElement;
   private jointKey = '';
   private endKey = '';
 
@@ -35,11 +45,13 @@ export class PoseEditor {
     this.svg.classList.add('pose-graph');
     this.interp = h('select', { id: 'interpolation', 'aria-label': 'Interpolation between poses' },
       h('option', { value: 'hold', text: 'hold' }), h('option', { value: 'linear', text: 'linear' }));
-    this.period = h('input', { id: 'period', type: 'number', min: 10, max: 10000, step: 10, 'aria-label': 'Period T in ms' });
-    this.duration = h('input', { id: 'state-duration', type: 'number', min: 1, max: 10000, step: 5, 'aria-label': 'Selected state duration in ms' });
+    this.period = h('input', { id: 'period', type: 'number', step: 'any', 'aria-label': 'Period T in ms' });
+    this.duration = h('input', { id: 'state-duration', type: 'number', step: 'any', 'aria-label': 'Selected state duration in ms' });
     this.end = h('select', { id: 'state-end', 'aria-label': 'How the selected state ends' });
     this.durationLabel = h('span', { text: 'Duration (ms)' });
     this.message = h('p', { class: 'editor-message', role: 'status', 'aria-live': 'polite', 'data-testid': 'editor-message' });
+    this.note = h('p', { class: 'hint precision-note', 'data-testid': 'precision-note', hidden: true,
+      text: `≈ marks a number ${FULL_NOTE}.` });
     const btn = (text: string, label: string, fn: () => void) => {
       const b = h('button', { type: 'button', 'aria-label': label, title: label, text });
       b.addEventListener('click', fn);
@@ -62,7 +74,8 @@ export class PoseEditor {
         h('label', { class: 'field' }, this.durationLabel, this.duration),
         h('label', { class: 'field' }, h('span', { text: 'Ends' }), this.end)),
       this.message,
-      this.joints);
+      this.joints,
+      this.note);
     root.append(h('div', { class: 'pose-editor' }, this.svg, side));
 
     this.interp.addEventListener('change', () => store.edit('interpolation', (d) => (d.gait.interpolation = this.interp.value as 'hold' | 'linear')));
@@ -70,20 +83,21 @@ export class PoseEditor {
       const limits = durationLimits(store.doc.creature);
       const n = store.doc.gait.durations.length;
       const p = parseField(this.period.value, limits[0] * n * 1000, limits[1] * n * 1000);
-      if (!p.ok) return this.refuse(this.period, 'Period T: enter a number of milliseconds', String(round(store.doc.gait.durations.reduce((a, b) => a + b, 0) * 1000, 2)));
+      const T = () => ms(store.doc.gait.durations.reduce((a, b) => a + b, 0));
+      if (!p.ok) return this.refuse(this.period, 'Period T: enter a number of milliseconds', T());
       const scaled = scaleDurations(store.doc.gait.durations, p.value / 1000, limits);
       if (scaled.durations.some((x, k) => x !== store.doc.gait.durations[k])) store.edit('period', (d) => (d.gait.durations = scaled.durations));
-      this.period.value = String(round(scaled.durations.reduce((a, b) => a + b, 0) * 1000, 2));
+      this.period.value = T();
       this.say(p.clamped || scaled.clamped ? `Period T set to ${this.period.value} ms: each state lasts ${ms(limits[0])}…${ms(limits[1])} ms` : '');
     });
     this.duration.addEventListener('change', () => {
       const [lo, hi] = durationLimits(store.doc.creature);
-      const p = parseField(this.duration.value, lo * 1000, hi * 1000);
-      if (!p.ok) return this.refuse(this.duration, 'Duration: enter a number of milliseconds', String(round(store.doc.gait.durations[this.selected] * 1000, 2)));
-      const v = round(p.value / 1000, 9), k = this.selected;
+      const p = parseDurationMs(this.duration.value, [lo, hi]);
+      if (!p.ok) return this.refuse(this.duration, 'Duration: enter a number of milliseconds', ms(store.doc.gait.durations[this.selected]));
+      const v = p.value, k = this.selected;
       if (store.doc.gait.durations[k] !== v) store.edit('duration', (d) => (d.gait.durations[k] = v));
-      this.duration.value = String(round(v * 1000, 2));
-      this.say(p.clamped ? `Duration set to ${this.duration.value} ms (allowed ${ms(lo)}…${ms(hi)} ms: at least 10 time steps, at most 10 s)` : '');
+      this.duration.value = ms(v);
+      this.say(p.clamped ? `Duration set to ${this.duration.value} ms (allowed ${ms(lo)}…${ms(hi)} ms: at least ${EDITOR_MIN_DURATION_STEPS} time steps, at most ${hi} s)` : '');
     });
     this.end.addEventListener('change', () => {
       const k = this.selected, ev = eventFromKey(this.end.value);
@@ -149,15 +163,20 @@ export class PoseEditor {
     drawPoseGraph(this.svg, gait, k, (i) => this.select(i));
     this.interp.value = gait.interpolation;
     const T = gait.durations.reduce((a, b) => a + b, 0);
-    if (document.activeElement !== this.period) this.period.value = String(round(T * 1000, 2));
-    if (document.activeElement !== this.duration) this.duration.value = String(round(gait.durations[k] * 1000, 2));
+    const focus = document.activeElement;
+    const t = showMs(T), d = showMs(gait.durations[k]);
+    showIn(this.period, t, T * 1000, ' ms', focus === this.period);
+    showIn(this.duration, d, gait.durations[k] * 1000, ' ms', focus === this.duration);
     this.title.textContent = `State ${k + 1} of ${gait.poses.length}`;
     this.remove.disabled = gait.poses.length <= 1;
     const [lo, hi] = durationLimits(creature);
-    this.duration.min = String(round(lo * 1000, 3));
-    this.duration.max = String(hi * 1000);
+    this.duration.min = ms(lo);
+    this.duration.max = ms(hi);
+    this.period.min = ms(lo * gait.durations.length);
+    this.period.max = ms(hi * gait.durations.length);
     this.updateEnd(creature, gait, k);
-    this.updateJoints(creature, k);
+    const anglesExact = this.updateJoints(creature, k);
+    this.note.hidden = anglesExact && t.exact && d.exact;
   }
 
   private updateEnd(creature: CreatureFile, gait: GaitFile, k: number): void {
@@ -178,7 +197,8 @@ export class PoseEditor {
     this.duration.setAttribute('aria-label', ev ? 'Selected state timeout in ms' : 'Selected state duration in ms');
   }
 
-  private updateJoints(creature: CreatureFile, k: number): void {
+  /** The selected state's angles into the sliders and fields; false when one is shown rounded. */
+  private updateJoints(creature: CreatureFile, k: number): boolean {
     const actuated = creature.joints.filter((j) => j.actuator);
     const key = actuated.map((j) => `${j.name}:${j.actuator!.minDeg}:${j.actuator!.maxDeg}`).join('|');
     if (key !== this.jointKey) {
@@ -186,30 +206,42 @@ export class PoseEditor {
       this.joints.replaceChildren(...actuated.map((j) => this.jointRow(j.name, j.actuator!.minDeg, j.actuator!.maxDeg)));
     }
     const pose = this.store.doc.gait.poses[k];
+    let exact = true;
     for (const row of this.joints.children) {
       const name = (row as HTMLElement).dataset.joint!;
       const [slider, num] = row.querySelectorAll('input');
-      const v = String(round(pose[name], 3));
-      if (slider.value !== v) slider.value = v;
-      if (document.activeElement !== num) num.value = v;
+      const shown = showAngle(pose[name]);
+      if (slider.value !== shown.text) slider.value = shown.text;
+      showIn(num, shown, pose[name], '°', document.activeElement === num);
+      exact &&= shown.exact;
     }
+    return exact;
   }
 
   private jointRow(name: string, min: number, max: number): HTMLElement {
     const id = `joint-${name}`;
-    const slider = h('input', { type: 'range', id, min, max, step: 0.5, 'data-testid': 'joint-slider', 'aria-label': `${name} angle (deg)` });
-    const num = h('input', { type: 'number', min, max, step: 0.5, 'aria-label': `${name} angle in degrees` });
+    // The slider's step is what a field shows (0.01°), so the two always agree; its arrow keys
+    // still move by NUDGE_DEG (Shift: NUDGE_LARGE_DEG), like the live view's nudges.
+    const step = 10 ** -EDITOR_ANGLE_DECIMALS;
+    const slider = h('input', { type: 'range', id, min, max, step, 'data-testid': 'joint-slider', 'aria-label': `${name} angle (deg)` });
+    const num = h('input', { type: 'number', min, max, step: 'any', 'aria-label': `${name} angle in degrees`, 'data-testid': 'joint-field' });
     const set = (raw: string, merge: boolean) => {
-      const p = parseField(raw, min, max);
-      if (!p.ok) return this.refuse(num, `${name}: enter a number of degrees`, String(round(this.store.doc.gait.poses[this.selected][name], 3)));
+      const p = parseAngle(raw, min, max);
+      if (!p.ok) return this.refuse(num, `${name}: enter a number of degrees`, showAngle(this.store.doc.gait.poses[this.selected][name]).text);
       const k = this.selected, v = p.value;
       if (this.store.doc.gait.poses[k][name] !== v)
         this.store.edit(`${name} angle`, (d) => (d.gait.poses[k][name] = v), merge ? `angle:${k}:${name}` : undefined);
       // The field and the slider show what was applied, also while the field has the focus.
-      num.value = slider.value = String(round(v, 3));
+      num.value = slider.value = showAngle(v).text;
       this.say(p.clamped ? `${name} set to ${num.value}° (its range is ${min}…${max}°)` : '');
     };
     slider.addEventListener('input', () => set(slider.value, true));
+    slider.addEventListener('keydown', (e) => {
+      const dir = e.key === 'ArrowUp' || e.key === 'ArrowRight' ? 1 : e.key === 'ArrowDown' || e.key === 'ArrowLeft' ? -1 : 0;
+      if (!dir) return;
+      e.preventDefault();
+      set(String(this.store.doc.gait.poses[this.selected][name] + dir * (e.shiftKey ? NUDGE_LARGE_DEG : NUDGE_DEG)), true);
+    });
     num.addEventListener('change', () => set(num.value, false));
     return h('div', { class: 'joint', 'data-joint': name },
       h('label', { for: id, text: name }), slider, num, h('span', { class: 'range', text: `${min}…${max}°` }));

@@ -3,7 +3,9 @@ import { describe, expect, it } from 'vitest';
 import { decodeShare, encodeShare } from '../../src/formats/share-link.ts';
 import type { CreatureFile, GaitFile } from '../../src/formats/types.ts';
 import { memoryStorage, readEntry, saveSession, sessionKey } from '../../src/ui/autosave.ts';
-import { durationLimits, eventFromKey, eventKey, eventOptions, parseField, scaleDurations, setEvent } from '../../src/ui/editor-input.ts';
+import { durationLimits, eventFromKey, eventKey, eventOptions, parseAngle, parseDurationMs, parseField, roundTo, scaleDurations, setEvent, showAngle, showMs, userAngle, userSeconds } from '../../src/ui/editor-input.ts';
+import { EDITOR_MAX_DURATION, EDITOR_MIN_DURATION_STEPS, MAX_DT, MAX_DURATION, MIN_DT, MIN_DURATION } from '../../src/limits.ts';
+import { parseGait } from '../../src/formats/gait-file.ts';
 import { scoreGait } from '../../src/ui/trial-score.ts';
 
 const read = (path: string) => JSON.parse(readFileSync(`public/${path}`, 'utf8'));
@@ -17,6 +19,61 @@ describe('editor number fields', () => {
     expect(parseField('', -150, -60)).toEqual({ ok: false });
     expect(parseField('   ', 110, 130)).toEqual({ ok: false });
     expect(parseField('abc', 110, 130)).toEqual({ ok: false });
+  });
+
+  it('stores a typed angle rounded to 0.01°, and a field shows exactly the stored number', () => {
+    expect(parseAngle('-100.123456', -150, -60)).toEqual({ ok: true, value: -100.12, clamped: false });
+    expect(parseAngle('-500', -150, -60)).toEqual({ ok: true, value: -150, clamped: true });
+    expect(parseAngle('', -150, -60)).toEqual({ ok: false });
+    expect(parseAngle('12.345', 0, 12.34)).toEqual({ ok: true, value: 12.34, clamped: true });
+    // Every rounded angle reads back from its text as the same double, over a whole range.
+    for (let i = -15000; i <= 15000; i += 7) {
+      const v = userAngle(i / 100 + 0.0049);
+      const shown = showAngle(v);
+      expect(shown.exact).toBe(true);
+      expect(Number(shown.text)).toBe(v);
+      expect(parseAngle(shown.text, -150, 150)).toEqual({ ok: true, value: v, clamped: false });
+    }
+    // A search's angle keeps its digits: shown rounded, marked as not exact, never changed by showing it.
+    const full = 110.59966845437884;
+    expect(showAngle(full)).toEqual({ text: '110.6', exact: false });
+    expect(showAngle(-68.53712)).toEqual({ text: '-68.54', exact: false });
+    expect(showAngle(-60)).toEqual({ text: '-60', exact: true });
+  });
+
+  it('stores a typed duration rounded to 0.01 ms and shows it exactly; a full-precision one is marked', () => {
+    const limits = durationLimits(LUXO);
+    expect(parseDurationMs('123.456', limits)).toEqual({ ok: true, value: 0.12346, clamped: false });
+    expect(parseDurationMs('0', limits)).toEqual({ ok: true, value: 1e-3, clamped: true });
+    expect(parseDurationMs('100000', limits)).toEqual({ ok: true, value: EDITOR_MAX_DURATION, clamped: true });
+    expect(parseDurationMs(' ', limits)).toEqual({ ok: false });
+    for (let i = 100; i <= 1_000_000; i += 997) {
+      const v = userSeconds(i / 100);
+      const shown = showMs(v);
+      expect(shown.exact).toBe(true);
+      expect(parseDurationMs(shown.text, limits)).toEqual({ ok: true, value: v, clamped: false });
+    }
+    expect(showMs(0.12)).toEqual({ text: '120', exact: true });
+    expect(showMs(0.3518218947612)).toEqual({ text: '351.82', exact: false });
+    expect(roundTo(-68.535, 1)).toBe(-68.5);
+  });
+
+  it('the editor floor is a few steps, never below a file\'s MIN_DURATION or one step; the ceiling is within MAX_DURATION', () => {
+    for (const dt of [MIN_DT, 1e-5, 5e-5, 1e-4, 3.3e-4, 1e-3, MAX_DT]) {
+      const [lo, hi] = durationLimits({ ...LUXO, simulation: { dt } });
+      expect(lo).toBeGreaterThanOrEqual(MIN_DURATION);
+      expect(lo).toBeGreaterThanOrEqual(EDITOR_MIN_DURATION_STEPS * dt * (1 - 1e-12));
+      expect(lo).toBeLessThan(EDITOR_MIN_DURATION_STEPS * dt + 1e-3 + 1e-5);
+      expect(showMs(lo).exact).toBe(true);
+      expect(hi).toBeLessThanOrEqual(MAX_DURATION);
+      expect(hi).toBeGreaterThan(lo);
+    }
+    // T = 1 ms on three states: every state at the floor, none shorter than dt, and the gait is valid.
+    const r = scaleDurations(HOP.durations, 0.001, durationLimits(LUXO));
+    expect(r).toEqual({ durations: [1e-3, 1e-3, 1e-3], clamped: true });
+    expect(Math.min(...r.durations)).toBeGreaterThanOrEqual(LUXO.simulation.dt);
+    const g = { ...HOP, durations: r.durations };
+    expect(parseGait(g, LUXO).ok).toBe(true);
   });
 
   it('bounds durations by max(1 ms, 10 steps) and 10 s, also when the period scales them', () => {
