@@ -1,6 +1,6 @@
 // The header's Gait menu: it loads a shipped gait of the current creature, and it shows which one
 // the editor holds — its name while the gait equals that file, "name (modified)" after edits to
-// it, "other gait" for one that came from elsewhere (a search, a file, a link).
+// it, "custom" for one that came from elsewhere (a search, a file, a link) or was never shipped.
 import type { GaitFile } from '../formats/types.ts';
 import { entryLabel, loadShippedGait, type Entry } from './shipped.ts';
 import type { Doc } from './store.ts';
@@ -55,8 +55,9 @@ export class GaitMenu {
       return;
     }
     const name = (f: string) => f.replace(/\.json$/, '');
-    this.info.textContent = this.files.length === 0 ? '(none shipped)' : this.base ? `${name(this.base)} (modified)` : fetched ? 'other gait' : 'shipped gaits…';
+    this.info.textContent = this.base ? `${name(this.base)} (modified)` : this.files.length === 0 || fetched ? 'custom' : 'shipped gaits…';
     this.select.value = '';
-    this.select.title = this.base ? `The editor's gait is ${name(this.base)} with changes; pick a shipped gait to load it` : 'Load a shipped gait';
+    this.select.title = this.base ? `The editor's gait is ${name(this.base)} with changes; pick a shipped gait to load it`
+      : fetched || this.files.length === 0 ? 'The editor holds a custom gait (not one of the shipped files); pick a shipped gait to load it' : 'Load a shipped gait';
   }
 }

@@ -1,7 +1,10 @@
 // The live view: simulates the current gait in real time (or slower) on the main canvas, with a
 // following camera, a strobe of earlier frames, optional contact forces, the selected state's
-// pose as a ghost, and click-drag to push the creature. It only simulates what it shows.
+// pose as a ghost, and click-drag to push the creature. It only simulates what it shows. It can
+// take the focus: ←/→ push, [ and ] pick a joint, ↑/↓ nudge it in the selected state (bindKeys).
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
+import { KEY_PUSH_SPEED, NUDGE_DEG, NUDGE_LARGE_DEG } from '../limits.ts';
+import { userAngle } from './editor-input.ts';
 import { centreOfMass, compile, compileGait, createState, forward, integrate, updateKinematics, type Controller, type Model, type State } from '../sim/index.ts';
 import { drawScene, fitCamera, snapshot, type Camera } from './render-creature.ts';
 
@@ -42,6 +45,7 @@ export class LiveView {
   constructor(readonly canvas: HTMLCanvasElement, private readonly onInfo: (info: LiveInfo) => void) {
     this.ctx = canvas.getContext('2d')!;
     this.bindPointer();
+    this.bindKeys();
     const frame = (now: number) => {
       this.frame(now);
       requestAnimationFrame(frame);
@@ -132,6 +136,7 @@ export class LiveView {
     if (this.com[0] < cam.centreX - half * 0.4) cam.centreX = this.com[0] + half * 0.4;
     drawScene(this.ctx, m, s, cam, { ghost: this.ghostPose(), strobe: this.strobe ? this.strobeFrames : undefined, forces: this.forces });
     if (this.drag) this.drawDrag(cam);
+    this.drawKeyFocus(cam);
     this.onInfo({ t: s.t, distance: this.com[0] - this.startX, playing: this.playing });
   }
 
@@ -172,6 +177,7 @@ export class LiveView {
   private bindPointer(): void {
     const c = this.canvas;
     c.addEventListener('pointerdown', (e) => {
+      c.focus({ preventScroll: true }); // the keys act on what was last clicked
       const p = this.toWorld(e);
       const m = this.model, s = this.state;
       if (!p || !m || !s || !this.camera) return;
@@ -240,6 +246,79 @@ export class LiveView {
     this.state.qd[1] += vy;
     forward(this.model, this.state, this.ctrl, this.model.dt);
     this.render();
+  }
+
+  // ---- keyboard: the focused canvas ----
+
+  /** Index into the model's actuated joints of the joint that ↑/↓ nudge. */
+  keyJoint = 0;
+
+  /** The joint ↑/↓ nudge, or null without a model or actuated joints. */
+  get keyJointName(): string | null {
+    const m = this.model;
+    if (!m || m.nAct === 0) return null;
+    return m.actNames[Math.min(this.keyJoint, m.nAct - 1)];
+  }
+
+  private bindKeys(): void {
+    const c = this.canvas;
+    c.tabIndex = 0;
+    c.setAttribute('aria-keyshortcuts', 'ArrowLeft ArrowRight ArrowUp ArrowDown [ ] Shift+ArrowUp Shift+ArrowDown');
+    c.addEventListener('focus', () => this.render());
+    c.addEventListener('blur', () => this.render());
+    c.addEventListener('keydown', (e) => {
+      if (e.ctrlKey || e.metaKey || e.altKey) return;
+      const m = this.model;
+      if (!m) return;
+      if (e.key === 'ArrowLeft' || e.key === 'ArrowRight') this.push((e.key === 'ArrowLeft' ? -1 : 1) * KEY_PUSH_SPEED, 0);
+      else if (e.key === '[' || e.key === ']') {
+        if (m.nAct === 0) return;
+        this.keyJoint = (Math.min(this.keyJoint, m.nAct - 1) + (e.key === ']' ? 1 : m.nAct - 1)) % m.nAct;
+        this.render();
+      } else if (e.key === 'ArrowUp' || e.key === 'ArrowDown') {
+        const dir = e.key === 'ArrowUp' ? 1 : -1;
+        if (!this.nudge(dir * (e.shiftKey ? NUDGE_LARGE_DEG : NUDGE_DEG))) this.push(0, dir * KEY_PUSH_SPEED);
+      } else return;
+      e.preventDefault(); // no page scroll
+    });
+  }
+
+  /** Turns the picked joint of the ghost's state by `deg`, within its range; false with no ghost. */
+  private nudge(deg: number): boolean {
+    const m = this.model, name = this.keyJointName, pose = this.ghostState === null ? undefined : this.gait?.poses[this.ghostState];
+    if (!m || !name || !pose || !this.onPoseDrag) return false;
+    const b = m.actBody[m.actNames.indexOf(name)];
+    const lo = m.rangeMin[b] / DEG, hi = m.rangeMax[b] / DEG;
+    this.onPoseDrag(name, Math.min(hi, Math.max(lo, userAngle(pose[name] + deg))));
+    return true;
+  }
+
+  /** While focused: a ring on the picked joint of the ghost and a one-line key hint. */
+  private drawKeyFocus(cam: Camera): void {
+    if (document.activeElement !== this.canvas) return;
+    const m = this.model!, g = this.ghostPose(), name = this.keyJointName;
+    const ctx = this.ctx;
+    ctx.save();
+    let text = '←/→ push';
+    if (g && name) {
+      const b = m.actBody[m.actNames.indexOf(name)];
+      const x = this.canvas.width / 2 + (g.q[0] + g.px[b] - cam.centreX) * cam.scale, y = cam.groundY - (g.q[1] + g.py[b]) * cam.scale;
+      ctx.strokeStyle = '#b25b00';
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      ctx.arc(x, y, 9, 0, 2 * Math.PI);
+      ctx.stroke();
+      text = `joint ${name} ${userAngle(this.gait!.poses[this.ghostState!][name])}° · [ ] pick joint · ↑/↓ ±${NUDGE_DEG}° (Shift ±${NUDGE_LARGE_DEG}°) · ${text}`;
+    }
+    // Top right, clear of the readouts (top left) and the page's hint (bottom right); 15 canvas px
+    // is ≥ 12 px on screen down to a canvas drawn at 80 % of its width.
+    ctx.font = '15px system-ui, sans-serif';
+    const w = ctx.measureText(text).width, x = this.canvas.width - w - 14;
+    ctx.fillStyle = 'rgba(255, 255, 255, 0.94)';
+    ctx.fillRect(x - 6, 6, w + 12, 22);
+    ctx.fillStyle = '#3b2a00';
+    ctx.fillText(text, x, 22);
+    ctx.restore();
   }
 
   private drawDrag(cam: Camera): void {

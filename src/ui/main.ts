@@ -45,9 +45,13 @@ const live = new LiveView(byId<HTMLCanvasElement>('view'), (info) => {
   timeOut.value = info.t.toFixed(2);
 });
 
+// The page's hint names the keys of the focused view (live-view.ts bindKeys).
+const viewHint = document.querySelector('.view-hint');
+if (viewHint) viewHint.textContent += ' · click or Tab to the view: ←/→ push, [ ] joint, ↑/↓ pose';
+
 live.onBlowUp = (t) => {
   setPlaying(false);
-  errors.show('live view', `the simulation blew up at t = ${t.toFixed(3)} s; undo the last change or restart`);
+  errors.show('live view', `the simulation blew up at t = ${t.toFixed(3)} s; undo the last change or restart`, live.canvas.parentElement ?? undefined);
 };
 
 function setPlaying(on: boolean): void {

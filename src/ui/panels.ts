@@ -59,13 +59,13 @@ export async function startupDoc(entries: Entry[], errors: ErrorBox, sessions: S
 
 /**
  * The session's title: "Luxo · hop (edited)", from the creature and the Gait menu's label. Where
- * the menu cannot name the gait (after a reload it only knows "other gait"), the previous title of
+ * the menu cannot name the gait (after a reload it may only know "custom"), the previous title of
  * the same creature stays.
  */
 function sessionTitle(doc: Doc, previous: string | undefined): string {
   const menu = document.getElementById('gait-select') as HTMLSelectElement | null;
   const label = menu?.selectedOptions[0]?.textContent?.trim() || 'gait';
-  if (/^(other gait|shipped gaits…|\(none shipped\)|gait)$/.test(label) && previous?.startsWith(`${doc.creature.name} · `)) return previous;
+  if (/^(custom|other gait|shipped gaits…|\(none shipped\)|gait)$/.test(label) && previous?.startsWith(`${doc.creature.name} · `)) return previous;
   const prefix = doc.creature.name.toLowerCase() + '-';
   const gait = (label.startsWith(prefix) ? label.slice(prefix.length) : label).replace(/ \(modified\)$/, ' (edited)');
   return titleOf({ creature: doc.creature, gait: doc.gait }, gait);

@@ -3,7 +3,7 @@
 // contact event with the duration as timeout), add / remove / reorder states, hold / linear and
 // the period T (which scales every duration). All edits go through the store. Typed numbers are
 // clamped (the field and slider then show what was applied), empty ones refused, and stored rounded
-// to what the field shows (editor-input.ts); a search's full-precision number is marked "≈".
+// to what the field shows (editor-input.ts); a search's full-precision number is shown dashed, "≈".
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
 import { EDITOR_ANGLE_DECIMALS, EDITOR_MIN_DURATION_STEPS, NUDGE_DEG, NUDGE_LARGE_DEG } from '../limits.ts';
 import { h } from './dom.ts';
@@ -14,11 +14,11 @@ import type { Store } from './store.ts';
 const ms = (s: number) => showMs(s).text;
 const FULL_NOTE = 'shown rounded; the gait keeps the search\'s full-precision value so that its recorded score replays exactly (editing it stores the rounded number)';
 
-/** Puts a stored number into a field: its text, and a "≈" mark with the full value when rounded. */
+/** Puts a stored number into a field: its text, and (when rounded) a dashed border and the full value as a tooltip. */
 function showIn(field: HTMLInputElement, shown: Shown, full: number, unit: string, focused: boolean): void {
   if (!focused && field.value !== shown.text) field.value = shown.text;
   field.classList.toggle('approx', !shown.exact);
-  field.title = shown.exact ? '' : `${full}${unit}: ${FULL_NOTE}`;
+  field.title = shown.exact ? '' : `≈ ${full}${unit}: ${FULL_NOTE}`;
 }
 
 export class PoseEditor {
@@ -51,7 +51,7 @@ export class PoseEditor {
     this.durationLabel = h('span', { text: 'Duration (ms)' });
     this.message = h('p', { class: 'editor-message', role: 'status', 'aria-live': 'polite', 'data-testid': 'editor-message' });
     this.note = h('p', { class: 'hint precision-note', 'data-testid': 'precision-note', hidden: true,
-      text: `≈ marks a number ${FULL_NOTE}.` });
+      text: 'A dashed field shows a search\'s full-precision number rounded (hover it for all its digits): the gait keeps the full value so that its recorded score replays exactly; editing the field stores the rounded number.' });
     const btn = (text: string, label: string, fn: () => void) => {
       const b = h('button', { type: 'button', 'aria-label': label, title: label, text });
       b.addEventListener('click', fn);
