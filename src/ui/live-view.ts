@@ -23,6 +23,7 @@ export class LiveView {
   model: Model | null = null;
   private ctrl: Controller | null = null;
   private gait: GaitFile | null = null;
+  private creature: CreatureFile | null = null;
   state: State | null = null;
   private ghost: State | null = null;
   private camera: Camera | null = null;
@@ -58,6 +59,7 @@ export class LiveView {
     const model = compile(creature);
     const sameShape = this.model !== null && this.model.nBody === model.nBody;
     this.model = model;
+    this.creature = creature;
     this.gait = gait;
     this.ctrl = compileGait(model, gait);
     this.ghost = createState(model);
@@ -287,9 +289,10 @@ export class LiveView {
   private nudge(deg: number): boolean {
     const m = this.model, name = this.keyJointName, pose = this.ghostState === null ? undefined : this.gait?.poses[this.ghostState];
     if (!m || !name || !pose || !this.onPoseDrag) return false;
-    const b = m.actBody[m.actNames.indexOf(name)];
-    const lo = m.rangeMin[b] / DEG, hi = m.rangeMax[b] / DEG;
-    this.onPoseDrag(name, Math.min(hi, Math.max(lo, userAngle(pose[name] + deg))));
+    // The range in degrees as the file gives it (the model's radians would come back as -59.99999…).
+    const act = this.creature?.joints.find((j) => j.name === name)?.actuator;
+    if (!act) return false;
+    this.onPoseDrag(name, Math.min(act.maxDeg, Math.max(act.minDeg, userAngle(pose[name] + deg))));
     return true;
   }
 
