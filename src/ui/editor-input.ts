@@ -64,13 +64,24 @@ export function parseDurationMs(raw: string, [lo, hi]: [number, number]): Parsed
   return { ok: true, value: Math.min(hi, Math.max(lo, userSeconds(p.value))), clamped: p.clamped };
 }
 
-/** Period T scaled to `T` seconds: every duration keeps its share, rounded to 0.01 ms, within the limits. */
+/** Period T scaled to `T` seconds: every duration keeps its share, in whole 0.01 ms, within the
+ *  limits. The roundings are shared out (largest remainders first) so that the durations add up
+ *  to T exactly as typed (to 0.01 ms) unless a limit clamps one. */
 export function scaleDurations(durations: readonly number[], T: number, [lo, hi]: [number, number]): { durations: number[]; clamped: boolean } {
+  const unit = 10 ** (EDITOR_MS_DECIMALS + 3); // steps of 0.01 ms per second
   const old = durations.reduce((a, b) => a + b, 0);
+  const target = Math.round(T * unit);
+  const ideal = durations.map((x) => (x * target) / old);
+  const units = ideal.map((v) => Math.floor(v + 1e-9));
+  let left = target - units.reduce((a, b) => a + b, 0);
+  for (const i of ideal.map((v, i) => i).sort((a, b) => (ideal[b] - units[b]) - (ideal[a] - units[a]) || a - b)) {
+    if (left <= 0) break;
+    units[i]++;
+    left--;
+  }
   let clamped = false;
-  const out = durations.map((x) => {
-    const v = userSeconds((x * T * 1000) / old);
-    const c = Math.min(hi, Math.max(lo, v));
+  const out = units.map((n) => {
+    const v = n / unit, c = Math.min(hi, Math.max(lo, v));
     if (c !== v) clamped = true;
     return c;
   });

@@ -47,7 +47,7 @@ const live = new LiveView(byId<HTMLCanvasElement>('view'), (info) => {
 
 // The page's hint names the keys of the focused view (live-view.ts bindKeys).
 const viewHint = document.querySelector('.view-hint');
-if (viewHint) viewHint.textContent += ' · click or Tab to the view: ←/→ push, [ ] joint, ↑/↓ pose';
+if (viewHint) viewHint.textContent += ' · Tab here for keys';
 
 live.onBlowUp = (t) => {
   setPlaying(false);

@@ -76,6 +76,17 @@ describe('editor number fields', () => {
     expect(parseGait(g, LUXO).ok).toBe(true);
   });
 
+  it('a period scaled to T adds up to T as typed (to 0.01 ms), each state keeping its share', () => {
+    const r = scaleDurations([0.12, 0.12, 0.12], 0.17, [1e-3, 10]);
+    expect(r).toEqual({ durations: [0.05667, 0.05667, 0.05666], clamped: false });
+    expect(Math.abs(r.durations.reduce((a, b) => a + b, 0) - 0.17)).toBeLessThan(1e-15);
+    for (const T of [0.1, 0.2345, 0.5, 0.77777, 1.3]) {
+      const d = scaleDurations([0.1, 0.27, 0.0531, 0.2], T, [1e-3, 10]).durations;
+      expect(showMs(d.reduce((a, b) => a + b, 0)).text).toBe(String(roundTo(T * 1000, 2)));
+      for (const x of d) expect(showMs(x).exact).toBe(true);
+    }
+  });
+
   it('bounds durations by max(1 ms, 10 steps) and 10 s, also when the period scales them', () => {
     expect(durationLimits(LUXO)).toEqual([1e-3, 10]);
     expect(durationLimits({ ...LUXO, simulation: { dt: 5e-4 } })).toEqual([5e-3, 10]);
