@@ -265,6 +265,7 @@ export class LiveView {
   private bindKeys(): void {
     const c = this.canvas;
     c.tabIndex = 0;
+    c.setAttribute('aria-label', `${c.getAttribute('aria-label') ?? 'Live view'}. Focused, the arrow keys push it left and right, [ and ] pick a joint and up and down turn it in the selected state`);
     c.setAttribute('aria-keyshortcuts', 'ArrowLeft ArrowRight ArrowUp ArrowDown [ ] Shift+ArrowUp Shift+ArrowDown');
     c.addEventListener('focus', () => this.render());
     c.addEventListener('blur', () => this.render());

@@ -170,6 +170,28 @@ describe('pose editor numbers and keyboard in Chromium', () => {
     }
   }, 60_000);
 
+  it('an error of the live view is shown beside the view, can be dismissed, and comes back only when it happens again', async () => {
+    const app = await openApp(env.browser(), env.url());
+    try {
+      const { page } = app;
+      const near = page.getByTestId('error-near');
+      await page.evaluate(() => window.windupApp!.live.onBlowUp!(1.234));
+      expect(await near.textContent()).toContain('the simulation blew up at t = 1.234 s');
+      expect(await page.getByTestId('errors').textContent()).toBe(''); // not in the box at the top
+      expect(await near.evaluate((el) => el.previousElementSibling?.classList.contains('view-wrap'))).toBe(true);
+      await near.getByRole('button', { name: 'Dismiss the live view message' }).click();
+      expect(await near.count()).toBe(0);
+      await page.locator('#step').click(); // other work does not bring it back
+      expect(await near.count()).toBe(0);
+      await page.evaluate(() => window.windupApp!.live.onBlowUp!(2.5));
+      expect(await near.textContent()).toContain('t = 2.500 s');
+      expect(await near.count()).toBe(1);
+      expect(app.problems).toEqual([]);
+    } finally {
+      await app.close();
+    }
+  }, 60_000);
+
   it('hint text is at least 12 px with a contrast of at least 4.5:1', async () => {
     const app = await openApp(env.browser(), env.url());
     try {
