@@ -51,7 +51,7 @@ export class PoseEditor {
     this.durationLabel = h('span', { text: 'Duration (ms)' });
     this.message = h('p', { class: 'editor-message', role: 'status', 'aria-live': 'polite', 'data-testid': 'editor-message' });
     this.note = h('p', { class: 'hint precision-note', 'data-testid': 'precision-note', hidden: true,
-      text: 'A dashed field shows a search\'s full-precision number rounded (hover it for all its digits): the gait keeps the full value so that its recorded score replays exactly; editing the field stores the rounded number.' });
+      text: 'Dashed: a search\'s full-precision number, shown rounded (hover for all digits). The gait keeps it, so its score replays exactly; an edit stores the rounded number.' });
     const btn = (text: string, label: string, fn: () => void) => {
       const b = h('button', { type: 'button', 'aria-label': label, title: label, text });
       b.addEventListener('click', fn);

@@ -107,6 +107,7 @@ describe('pose editor numbers and keyboard in Chromium', () => {
       expect(a1.title).toContain(String(full));
       expect(a2).toMatchObject({ stored: full2, field: '-68.54', slider: '-68.54', approx: true });
       expect(await page.getByTestId('precision-note').isVisible()).toBe(true);
+      await page.screenshot({ path: SCREENSHOTS + 'editor-full-precision.png', clip: { x: 0, y: 440, width: 860, height: 300 } });
       expect(await page.locator('#gait-select option:checked').textContent()).toBe('custom');
       // Showing, selecting other states and coming back never rounds the gait.
       await page.locator('[data-testid="pose-state"]').nth(1).click();
