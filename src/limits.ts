@@ -81,3 +81,8 @@ export const MAX_SEED = 0xffff_ffff;
 /** Points of one analysis chart and rows of its CSV (phase samples, bifurcation samples): both are
  *  built in memory, so this keeps them far below a string's maximum length. */
 export const MAX_CHART_POINTS = 1_000_000;
+
+/** Build mode (issue 10): a drag shorter than this (m) is a click, not a link; links at most
+ *  BUILD_MAX_LINK long (m), far beyond any toy on the canvas. */
+export const BUILD_MIN_LINK = 0.005;
+export const BUILD_MAX_LINK = 10;

@@ -1,0 +1,59 @@
+// The stand test of Build mode (issue 10 item 1): a 2-s trial of the creature with the gait's first
+// pose held. It stands when its root moves under 1 mm and no fragile link touches the ground (the
+// test of the shipped toys, tests/sim/new-toys.test.ts); otherwise the first thing to go wrong is
+// named: a fragile link touching, a link end with no contact point sinking through the ground, a
+// link tipping, or the root drifting. DOM-free; a 3-link toy takes a few ms.
+import type { CreatureFile, GaitFile } from '../../formats/types.ts';
+import { compile, compileGait, createState, step } from '../../sim/index.ts';
+
+export const STAND_SECONDS = 2;
+export const STAND_ROOT_MOVE = 1e-3; // m
+const SINK_DEPTH = 2e-3; // m: a link end this far under the ground has gone through it
+const TIP_DEG = 10; // a link whose world angle turns this far has tipped
+const DEG = Math.PI / 180;
+
+export interface StandResult {
+  stands: boolean;
+  message: string;
+  link?: string; // the link that failed first
+  rootMove: number; // m, the most the root's origin moved
+}
+
+export function standTest(creature: CreatureFile, gait: GaitFile): StandResult {
+  const m = compile(creature);
+  const pose = gait.poses[0] ?? {};
+  const ctrl = compileGait(m, { ...gait, format: 'windup-gait/1', events: undefined, poses: [pose], durations: [STAND_SECONDS + 1], interpolation: 'hold' });
+  const s = createState(m);
+  const x0 = s.q[0], y0 = s.q[1];
+  const steps = Math.round(STAND_SECONDS / m.dt);
+  let rootMove = 0;
+  step(m, s, ctrl); // kinematics of the start
+  const angle0 = Float64Array.from(s.angle);
+  const hasContactAt = (b: number, end: number) => {
+    for (let i = 0; i < m.nContact; i++) if (m.contactBody[i] === b && Math.abs(m.contactX[i] - end) < 1e-9) return true;
+    return false;
+  };
+  for (let k = 1; k < steps; k++) {
+    step(m, s, ctrl);
+    rootMove = Math.max(rootMove, Math.hypot(s.q[0] - x0, s.q[1] - y0));
+    const t = s.t.toFixed(2);
+    for (let i = 0; i < m.nContact; i++) {
+      const b = m.contactBody[i];
+      if (m.fragile[b] && s.contactOn[i]) return fail(`${m.linkNames[b]} (fragile) touches the ground at ${t} s`, m.linkNames[b], rootMove);
+    }
+    for (let b = 0; b < m.nBody; b++) {
+      for (const end of [0, m.length[b]]) {
+        const y = s.q[1] + s.oy[b] + s.sinA[b] * end;
+        if (y < -SINK_DEPTH && !hasContactAt(b, end)) return fail(`${m.linkNames[b]} sinks into the ground at ${t} s (no contact point at its ${end === 0 ? 'start' : 'end'})`, m.linkNames[b], rootMove);
+      }
+      if (Math.abs(s.angle[b] - angle0[b]) > TIP_DEG * DEG) return fail(`${m.linkNames[b]} tips over (turns ${TIP_DEG}°) at ${t} s`, m.linkNames[b], rootMove);
+    }
+  }
+  if (!Number.isFinite(rootMove)) return fail('the simulation blew up: try a smaller time step or softer gains', undefined, rootMove);
+  if (rootMove >= STAND_ROOT_MOVE) return fail(`the root ${m.linkNames[0]} moves ${(rootMove * 1000).toFixed(1)} mm in ${STAND_SECONDS} s`, m.linkNames[0], rootMove);
+  return { stands: true, message: `stands: the root moves ${(rootMove * 1000).toFixed(2)} mm in ${STAND_SECONDS} s`, rootMove };
+}
+
+function fail(message: string, link: string | undefined, rootMove: number): StandResult {
+  return { stands: false, message: `falls: ${message}`, link, rootMove };
+}
