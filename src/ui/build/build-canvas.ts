@@ -1,0 +1,303 @@
+// Build mode's canvas: an overlay over the live view (same size), drawing the creature at its
+// initial pose with the app's renderer, plus the selection, handles and the link at fault. Pointer
+// gestures become designer requests: a drag from empty space draws the root (blank page only),
+// from a point of a link a child, from the selected link's far end moves it, from one of its
+// contacts moves the contact; a click selects a link or joint, and on the selected link adds a
+// contact. Points snap to a 1-cm grid and 15° angles unless Alt is held.
+import type { CreatureFile, Vec2 } from '../../formats/types.ts';
+import { compile, createState, updateKinematics } from '../../sim/index.ts';
+import { drawScene, fitCamera, type Camera } from '../render-creature.ts';
+import { linkPoses, toLocal, toWorld, type LinkPose } from './designer.ts';
+
+export type Selection = { kind: 'link'; name: string } | { kind: 'joint'; name: string } | { kind: 'contact'; link: string; index: number } | null;
+
+export interface CanvasRequests {
+  drawRoot(a: Vec2, b: Vec2): void;
+  drawChild(parent: string, a: Vec2, b: Vec2): void;
+  moveEnd(link: string, b: Vec2): void;
+  moveContact(link: string, index: number, w: Vec2): void;
+  addContact(link: string, w: Vec2): void;
+  select(s: Selection): void;
+}
+
+const GRID = 0.01; // m
+const ANGLE_STEP = 15; // degrees
+const HIT_PX = 10; // px: a press this close to a link, joint or handle takes it
+const CLICK_PX = 5; // px: a press that moves less is a click
+const BLANK_SCALE = 2000; // px/m of a blank page: 48 cm across a 960-px canvas
+const SELECT = '#7a4fb5', FAULT = '#d0021b';
+
+type Press = { kind: 'root' | 'child' | 'end' | 'contact' | 'select'; link?: string; joint?: string; index?: number; at: Vec2; px: Vec2; now: Vec2; alt: boolean; moved: boolean };
+
+export class BuildCanvas {
+  readonly el: HTMLCanvasElement;
+  private readonly ctx: CanvasRenderingContext2D;
+  private creature: CreatureFile | null = null;
+  private poses = new Map<string, LinkPose>();
+  private camera: Camera = { scale: BLANK_SCALE, centreX: 0.2, groundY: 312 };
+  private press: Press | null = null;
+  selection: Selection = null;
+  fault: string | null = null; // the link an error points at
+
+  constructor(under: HTMLCanvasElement, private readonly req: CanvasRequests) {
+    this.el = document.createElement('canvas');
+    this.el.width = under.width;
+    this.el.height = under.height;
+    this.el.className = 'build-canvas';
+    this.el.dataset.testid = 'build-canvas';
+    this.el.setAttribute('aria-label', 'Build canvas: drag from empty ground to draw the first link, drag from a link to draw a child, click a link or joint to select it');
+    this.ctx = this.el.getContext('2d')!;
+    this.camera.groundY = under.height * 0.78;
+    this.camera.centreX = under.width / 2 / BLANK_SCALE - 0.05;
+    this.bind();
+  }
+
+  /** Shows `creature` (null: a blank page); `refit` fits the camera to it. */
+  show(creature: CreatureFile | null, refit = false): void {
+    this.creature = creature;
+    this.poses = creature ? linkPoses(creature) : new Map();
+    if (refit && creature) {
+      const m = compile(creature), s = createState(m);
+      updateKinematics(m, s);
+      const cam = fitCamera(m, s, this.el.width, this.el.height);
+      this.camera = { ...cam, scale: Math.min(cam.scale, BLANK_SCALE) };
+    }
+    this.render();
+  }
+
+  /** Canvas px ↔ world m. */
+  private X = (x: number) => this.el.width / 2 + (x - this.camera.centreX) * this.camera.scale;
+  private Y = (y: number) => this.camera.groundY - y * this.camera.scale;
+  private world(e: PointerEvent): { w: Vec2; px: Vec2 } {
+    const r = this.el.getBoundingClientRect();
+    const px: Vec2 = [((e.clientX - r.left) / r.width) * this.el.width, ((e.clientY - r.top) / r.height) * this.el.height];
+    return { px, w: [this.camera.centreX + (px[0] - this.el.width / 2) / this.camera.scale, (this.camera.groundY - px[1]) / this.camera.scale] };
+  }
+
+  private pxDist(a: Vec2, b: Vec2): number { return Math.hypot(this.X(a[0]) - this.X(b[0]), this.Y(a[1]) - this.Y(b[1])); }
+
+  /** The link nearest to world point w within HIT_PX (boxes count their height), and where on its axis. */
+  private hitLink(w: Vec2): { name: string; u: number } | null {
+    let best = HIT_PX, hit: { name: string; u: number } | null = null;
+    for (const p of this.poses.values()) {
+      const [lx, ly] = toLocal(p, w);
+      const u = Math.min(p.length, Math.max(0, lx));
+      const d = Math.max(0, Math.hypot(lx - u, ly) - p.height / 2) * this.camera.scale;
+      if (d < best) { best = d; hit = { name: p.name, u }; }
+    }
+    return hit;
+  }
+
+  private hitJoint(w: Vec2): string | null {
+    for (const j of this.creature?.joints ?? []) {
+      const p = this.poses.get(j.child)!;
+      if (this.pxDist([p.x, p.y], w) < HIT_PX * 0.8) return j.name;
+    }
+    return null;
+  }
+
+  private selectedLink(): string | null {
+    const s = this.selection;
+    return s?.kind === 'link' ? s.name : s?.kind === 'contact' ? s.link : null;
+  }
+
+  /** Snaps a start point: on a link to 1 cm along it (or its ends), else to the grid. */
+  private snapStart(w: Vec2, alt: boolean, link?: { name: string; u: number }): Vec2 {
+    if (link) {
+      const p = this.poses.get(link.name)!;
+      let u = link.u;
+      if (!alt) u = p.length - u < GRID / 2 ? p.length : Math.round(u / GRID) * GRID;
+      return toWorld(p, [Math.min(p.length, u), 0]);
+    }
+    return alt ? w : [Math.round(w[0] / GRID) * GRID, Math.round(w[1] / GRID) * GRID];
+  }
+
+  /** Snaps an end point: length to 1 cm and the direction to 15° from the start. */
+  private snapEnd(a: Vec2, b: Vec2, alt: boolean): Vec2 {
+    if (alt) return b;
+    const len = Math.max(GRID, Math.round(Math.hypot(b[0] - a[0], b[1] - a[1]) / GRID) * GRID);
+    const ang = (Math.round(Math.atan2(b[1] - a[1], b[0] - a[0]) / (Math.PI / 180) / ANGLE_STEP) * ANGLE_STEP * Math.PI) / 180;
+    return [a[0] + len * Math.cos(ang), a[1] + len * Math.sin(ang)];
+  }
+
+  private bind(): void {
+    const c = this.el;
+    c.addEventListener('pointerdown', (e) => {
+      const { w, px } = this.world(e);
+      const alt = e.altKey;
+      const sel = this.selectedLink();
+      let press: Press | null = null;
+      if (sel) {
+        const p = this.poses.get(sel)!;
+        const tip = toWorld(p, [p.length, 0]);
+        if (this.pxDist(tip, w) < HIT_PX) press = { kind: 'end', link: sel, at: [p.x, p.y], px, now: w, alt, moved: false };
+        const contacts = this.creature!.links.find((l) => l.name === sel)?.contacts ?? [];
+        contacts.forEach((cp, i) => { if (!press && this.pxDist(toWorld(p, cp), w) < HIT_PX * 0.8) press = { kind: 'contact', link: sel, index: i, at: w, px, now: w, alt, moved: false }; });
+      }
+      if (!press) {
+        const joint = this.hitJoint(w);
+        const link = this.hitLink(w);
+        // On a joint: a click selects it, a drag draws a child from the joint's point on its parent.
+        const on = joint ? this.creature!.joints.find((j) => j.name === joint)! : null;
+        const at = on ? { name: on.parent, u: on.parentAnchor[0] } : link;
+        if (at) press = { kind: 'child', link: at.name, joint: joint ?? undefined, at: this.snapStart(w, on ? true : alt, at), px, now: w, alt, moved: false };
+        else press = { kind: this.creature ? 'select' : 'root', at: this.snapStart(w, alt), px, now: w, alt, moved: false };
+      }
+      this.press = press;
+      c.setPointerCapture(e.pointerId);
+      e.preventDefault();
+    });
+    c.addEventListener('pointermove', (e) => {
+      const p = this.press;
+      if (!p) return;
+      const { w, px } = this.world(e);
+      p.now = w;
+      p.alt = e.altKey;
+      if (Math.hypot(px[0] - p.px[0], px[1] - p.px[1]) >= CLICK_PX) p.moved = true;
+      this.render();
+    });
+    c.addEventListener('pointerup', (e) => {
+      const p = this.press;
+      this.press = null;
+      if (!p) return;
+      const { w } = this.world(e);
+      p.alt = e.altKey;
+      this.finish(p, w);
+      this.render();
+    });
+    c.addEventListener('pointercancel', () => { this.press = null; this.render(); });
+  }
+
+  private finish(p: Press, w: Vec2): void {
+    const end = this.snapEnd(p.at, w, p.alt);
+    if (p.moved && p.kind === 'root') return this.req.drawRoot(p.at, end);
+    if (p.moved && p.kind === 'child') return this.req.drawChild(p.link!, p.at, end);
+    if (p.moved && p.kind === 'end') return this.req.moveEnd(p.link!, end);
+    if (p.kind === 'contact') return p.moved ? this.req.moveContact(p.link!, p.index!, w) : this.req.select({ kind: 'contact', link: p.link!, index: p.index! });
+    if (p.moved) return;
+    // A click.
+    if (p.joint) return this.req.select({ kind: 'joint', name: p.joint });
+    if (p.kind === 'child' || p.kind === 'end') {
+      const name = p.link!;
+      if (this.selectedLink() === name) return this.req.addContact(name, w);
+      return this.req.select({ kind: 'link', name });
+    }
+    this.req.select(null);
+  }
+
+  render(): void {
+    const ctx = this.ctx, { width, height } = this.el;
+    if (this.creature) {
+      const m = compile(this.creature), s = createState(m);
+      updateKinematics(m, s);
+      drawScene(ctx, m, s, this.camera);
+    } else {
+      ctx.clearRect(0, 0, width, height);
+      ctx.fillStyle = '#ece8df';
+      ctx.fillRect(0, this.Y(0), width, height - this.Y(0));
+      ctx.strokeStyle = '#6b645a';
+      ctx.beginPath(); ctx.moveTo(0, this.Y(0)); ctx.lineTo(width, this.Y(0)); ctx.stroke();
+    }
+    this.drawGrid();
+    this.drawMarks();
+    this.drawPress();
+  }
+
+  private drawGrid(): void {
+    const ctx = this.ctx, step = GRID * this.camera.scale;
+    if (step < 6) return;
+    ctx.save();
+    ctx.fillStyle = 'rgba(60, 70, 90, 0.18)';
+    const x0 = this.camera.centreX - this.el.width / 2 / this.camera.scale;
+    for (let x = Math.ceil(x0 / GRID) * GRID; this.X(x) < this.el.width; x += GRID)
+      for (let y = 0; this.Y(y) > 0; y += GRID) ctx.fillRect(this.X(x) - 1, this.Y(y) - 1, 2, 2);
+    ctx.restore();
+  }
+
+  private outline(p: LinkPose, colour: string, width: number): void {
+    const ctx = this.ctx, h = p.height / 2;
+    const pts: Vec2[] = h > 0 ? [[0, -h], [p.length, -h], [p.length, h], [0, h], [0, -h]] : [[0, 0], [p.length, 0]];
+    ctx.save();
+    ctx.strokeStyle = colour;
+    ctx.lineWidth = width;
+    ctx.globalAlpha = 0.6;
+    ctx.lineCap = 'round';
+    ctx.beginPath();
+    pts.forEach((q, i) => { const [x, y] = toWorld(p, q); if (i === 0) ctx.moveTo(this.X(x), this.Y(y)); else ctx.lineTo(this.X(x), this.Y(y)); });
+    ctx.stroke();
+    ctx.restore();
+  }
+
+  private drawMarks(): void {
+    const ctx = this.ctx;
+    if (this.fault && this.poses.has(this.fault)) this.outline(this.poses.get(this.fault)!, FAULT, 12);
+    const s = this.selection;
+    const link = this.selectedLink();
+    if (link && this.poses.has(link)) {
+      const p = this.poses.get(link)!;
+      this.outline(p, SELECT, 9);
+      const [tx, ty] = toWorld(p, [p.length, 0]);
+      ctx.save();
+      ctx.fillStyle = '#fff';
+      ctx.strokeStyle = SELECT;
+      ctx.lineWidth = 2;
+      ctx.fillRect(this.X(tx) - 5, this.Y(ty) - 5, 10, 10);
+      ctx.strokeRect(this.X(tx) - 5, this.Y(ty) - 5, 10, 10);
+      const contacts = this.creature!.links.find((l) => l.name === link)?.contacts ?? [];
+      contacts.forEach((cp, i) => {
+        const [x, y] = toWorld(p, cp);
+        ctx.beginPath();
+        ctx.arc(this.X(x), this.Y(y), s?.kind === 'contact' && s.index === i ? 7 : 5, 0, 2 * Math.PI);
+        ctx.stroke();
+      });
+      ctx.restore();
+    }
+    if (s?.kind === 'joint') {
+      const j = this.creature?.joints.find((x) => x.name === s.name);
+      const p = j && this.poses.get(j.child);
+      const parent = j && this.poses.get(j.parent);
+      if (j && p && parent) this.drawArc(p, parent.angle, j.actuator ? [j.actuator.minDeg, j.actuator.maxDeg] : null);
+    }
+  }
+
+  /** The joint's range drawn as an arc about it, from the parent's direction. */
+  private drawArc(p: LinkPose, parentAngle: number, range: [number, number] | null): void {
+    const ctx = this.ctx, r = 28, x = this.X(p.x), y = this.Y(p.y);
+    ctx.save();
+    ctx.strokeStyle = SELECT;
+    ctx.lineWidth = 3;
+    ctx.beginPath();
+    if (range) {
+      const a0 = parentAngle + (range[0] * Math.PI) / 180, a1 = parentAngle + (range[1] * Math.PI) / 180;
+      ctx.arc(x, y, r, -a1, -a0); // canvas y points down: angles flip
+      ctx.stroke();
+    }
+    ctx.beginPath();
+    ctx.arc(x, y, 8, 0, 2 * Math.PI);
+    ctx.stroke();
+    ctx.restore();
+  }
+
+  private drawPress(): void {
+    const p = this.press;
+    if (!p || !p.moved || p.kind === 'select') return;
+    const ctx = this.ctx;
+    const from = p.kind === 'contact' ? p.now : p.at;
+    const to = p.kind === 'contact' ? p.now : this.snapEnd(p.at, p.now, p.alt);
+    ctx.save();
+    ctx.strokeStyle = SELECT;
+    ctx.fillStyle = SELECT;
+    ctx.setLineDash([6, 4]);
+    ctx.lineWidth = 3;
+    ctx.beginPath();
+    ctx.moveTo(this.X(from[0]), this.Y(from[1]));
+    ctx.lineTo(this.X(to[0]), this.Y(to[1]));
+    ctx.stroke();
+    ctx.setLineDash([]);
+    const len = Math.hypot(to[0] - from[0], to[1] - from[1]);
+    const deg = (Math.atan2(to[1] - from[1], to[0] - from[0]) * 180) / Math.PI;
+    ctx.font = '12px system-ui, sans-serif';
+    if (p.kind !== 'contact') ctx.fillText(`${(len * 100).toFixed(1)} cm · ${deg.toFixed(0)}°`, this.X(to[0]) + 8, this.Y(to[1]) - 8);
+    ctx.restore();
+  }
+}

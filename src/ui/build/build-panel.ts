@@ -1,0 +1,168 @@
+// The Build tab (issue 10 items 1 and 3): while it is open the live view is paused and covered by
+// the build canvas, showing the creature at its initial pose. Every edit is one undo step through
+// the store (the gait is refitted to the new joints with fitGait); an edit the schema refuses
+// changes nothing and names, and highlights, the link or joint at fault. After each edit the stand
+// test runs (debounced). "New" starts a blank page: it holds no creature until the first link is
+// drawn, so the store's document stays the last valid creature meanwhile. "Wind it up" opens the
+// Optimise tab and starts a short random phase for the creature.
+import { serialiseCreature } from '../../formats/index.ts';
+import type { CreatureFile, Vec2 } from '../../formats/types.ts';
+import { download, h } from '../dom.ts';
+import { fitGait } from '../fit-gait.ts';
+import type { OptimiseSettings } from '../optimise-panel.ts';
+import type { AppContext } from '../panels.ts';
+import { BuildCanvas, type Selection } from './build-canvas.ts';
+import { selectionForm, worldForm, type Apply } from './build-form.ts';
+import { addChild, moveEnd, newCreature, putContact, type Edit } from './designer.ts';
+import { standTest } from './stand-test.ts';
+
+const STAND_DEBOUNCE_MS = 150;
+/** "Wind it up": a short random phase, the gallery its result (the Optimise panel's fields). */
+export const WIND_UP_SETTINGS = { random: 24, keep: 6, from: 'random', trials: 0, runs: 1 };
+const NEW_NAME = 'my toy';
+const slug = (s: string) => s.toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '') || 'creature';
+
+export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: OptimiseSettings): void {
+  const { store, live } = ctx;
+  let blank = false;
+  let selection: Selection = null;
+  const canvas = new BuildCanvas(live.canvas, {
+    drawRoot: (a, b) => {
+      if (!blank) return;
+      const r = newCreature(NEW_NAME, a, b);
+      if (!r.ok) return showError(r);
+      blank = false;
+      selection = { kind: 'link', name: r.creature.root };
+      store.edit('new creature', (d) => { d.creature = r.creature; d.gait = fitGait(r.creature, null); });
+    },
+    drawChild: (parent, a, b) => apply('add link', (c) => addChild(c, parent, a, b), 'new-child'),
+    moveEnd: (link, b: Vec2) => apply(`move ${link}`, (c) => moveEnd(c, link, b)),
+    moveContact: (link, i, w) => apply(`move contact of ${link}`, (c) => putContact(c, link, i, w)),
+    addContact: (link, w) => apply(`add contact to ${link}`, (c) => putContact(c, link, -1, w), { kind: 'link', name: link }),
+    select: (s) => { selection = s; refresh(); },
+  });
+  canvas.el.hidden = true;
+  live.canvas.after(canvas.el);
+
+  const newButton = h('button', { type: 'button', 'data-testid': 'build-new', text: 'New' });
+  const exportButton = h('button', { type: 'button', 'data-testid': 'export-creature', text: 'Export' });
+  const windUp = h('button', { type: 'button', class: 'primary', 'data-testid': 'wind-up', text: 'Wind it up' });
+  const stand = h('output', { class: 'status stand-test', 'data-testid': 'stand-test', 'data-status': '' });
+  const error = h('p', { class: 'build-error', 'data-testid': 'build-error', role: 'alert' });
+  const form = h('div', { class: 'build-form' });
+  const world = h('div', {});
+  root.append(
+    h('h2', { text: 'Build' }),
+    h('div', { class: 'row' }, newButton, exportButton, windUp),
+    h('p', { class: 'hint', text: 'Drag on empty ground to draw the first link; drag from any point of a link to draw a child (its joint gets a motor). Snaps to 1 cm and 15°; hold Alt to draw freely.' }),
+    h('div', { class: 'row' }, h('span', { text: 'Stand test: ' }), stand), error,
+    form, h('h3', { text: 'World' }), world);
+
+  function showError(e: Extract<Edit, { ok: false }>): void {
+    error.textContent = e.error;
+    canvas.fault = e.link ?? null;
+    canvas.render();
+  }
+
+  /** One undo step, or (refused) the error and nothing changed. `after`: the selection it leaves. */
+  function apply(label: string, op: (c: CreatureFile) => Edit, after?: Selection | 'new-child'): void {
+    if (blank) return;
+    const r = op(store.doc.creature);
+    if (!r.ok) return showError(r);
+    error.textContent = '';
+    canvas.fault = null;
+    if (after === 'new-child') selection = { kind: 'link', name: r.creature.links.at(-1)!.name };
+    else if (after !== undefined) selection = after;
+    store.edit(label, (d) => { d.creature = r.creature; d.gait = fitGait(r.creature, d.gait); });
+  }
+  const applyForm: Apply = (label, op, after) => apply(label, op, after);
+
+  let standTimer: ReturnType<typeof setTimeout> | null = null;
+  function scheduleStand(): void {
+    if (standTimer) clearTimeout(standTimer);
+    stand.value = 'testing…';
+    stand.dataset.status = '';
+    standTimer = setTimeout(() => {
+      standTimer = null;
+      if (blank) return;
+      const t0 = performance.now();
+      const r = standTest(store.doc.creature, store.doc.gait);
+      const ms = performance.now() - t0;
+      stand.value = r.message;
+      stand.dataset.status = r.stands ? 'stands' : 'falls';
+      stand.dataset.ms = ms.toFixed(1);
+      stand.title = `2-s trial with the gait's first pose held (${ms.toFixed(0)} ms)`;
+      if (!error.textContent) { canvas.fault = r.stands ? null : r.link ?? null; canvas.render(); }
+    }, STAND_DEBOUNCE_MS);
+  }
+
+  const isOpen = () => !root.hidden;
+  function refresh(refit = false): void {
+    if (!isOpen()) return;
+    const c = store.doc.creature;
+    if (blank) {
+      canvas.show(null);
+      form.replaceChildren(h('p', { class: 'hint', text: 'A blank page: drag on the ground to draw the first link (the root). Until then the previous creature stays the document.' }));
+      world.replaceChildren();
+      stand.value = '';
+      stand.dataset.status = '';
+      return;
+    }
+    // A selection the document no longer has (undo, another creature) is dropped.
+    const s = selection;
+    if (s && (s.kind === 'joint' ? !c.joints.some((j) => j.name === s.name) : !c.links.some((l) => l.name === (s.kind === 'link' ? s.name : s.link)))) selection = null;
+    if (s?.kind === 'contact' && !c.links.find((l) => l.name === s.link)?.contacts?.[s.index]) selection = { kind: 'link', name: s.link };
+    canvas.selection = selection;
+    canvas.show(c, refit);
+    form.replaceChildren(...selectionForm(c, selection, applyForm));
+    world.replaceChildren(worldForm(c, applyForm));
+  }
+
+  store.subscribe((_doc, change) => {
+    if (change !== 'edit') { error.textContent = ''; canvas.fault = null; }
+    if (!isOpen()) return;
+    blank = false;
+    refresh(change === 'load');
+    scheduleStand();
+  });
+
+  // Opening and closing the tab (bindTabs sets `hidden`): pause the live view and cover it.
+  let wasOpen = false;
+  const sync = () => {
+    const open = isOpen();
+    if (open === wasOpen) return;
+    wasOpen = open;
+    canvas.el.hidden = !open;
+    if (open) {
+      const play = document.getElementById('play');
+      if (live.playing) play?.click();
+      live.restart(false);
+      refresh(true);
+      scheduleStand();
+    } else blank = false;
+  };
+  new MutationObserver(sync).observe(root, { attributes: true, attributeFilter: ['hidden'] });
+  sync(); // the autosave may have opened the tab before this panel was built
+
+  newButton.addEventListener('click', () => {
+    blank = true;
+    selection = null;
+    error.textContent = '';
+    canvas.fault = null;
+    refresh();
+  });
+  exportButton.addEventListener('click', () => download(`${slug(store.doc.creature.name)}.json`, serialiseCreature(store.doc.creature)));
+  windUp.addEventListener('click', () => void windItUp());
+
+  async function windItUp(): Promise<void> {
+    if (blank) { error.textContent = 'draw a creature first'; return; }
+    document.getElementById('tab-optimise')?.click();
+    const stop = document.querySelector<HTMLButtonElement>('[data-testid="optimise-stop"]');
+    const start = document.querySelector<HTMLButtonElement>('[data-testid="optimise-start"]');
+    if (stop && !stop.disabled) stop.click();
+    // The search ends asynchronously; Start comes back when it has.
+    for (let i = 0; i < 100 && start?.disabled; i++) await new Promise((r) => setTimeout(r, 50));
+    settings.set(WIND_UP_SETTINGS);
+    start?.click();
+  }
+}

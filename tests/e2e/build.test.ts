@@ -1,0 +1,116 @@
+// Build mode in Chromium (issue 10 items 1 and 3): from a blank page, with the mouse, draw a lamp —
+// a base on the ground, an arm from its middle, a forearm from the arm's tip — add a contact, make
+// one joint passive, see the stand test pass, wind it up (a random gallery appears), export the
+// creature (byte for byte the document's), reload (the autosave restores it) and open its share
+// link in a fresh context (the same creature). Screenshots: build-*.png in SCREENSHOTS.
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { readFile } from 'node:fs/promises';
+import { openApp, SCREENSHOTS, WAIT } from './helpers.ts';
+import { useServedApp } from './served-app.ts';
+
+const env = useServedApp();
+
+// The blank page's camera (build-canvas.ts): 2000 px per metre, the ground 78 % down the 960 × 400
+// canvas, world x = 0.19 m at its centre.
+const SCALE = 2000, CENTRE_X = 0.19, GROUND_Y = 312, WIDTH = 960;
+
+async function toPage(page: Page, [x, y]: [number, number]): Promise<[number, number]> {
+  const box = (await page.getByTestId('build-canvas').boundingBox())!;
+  const k = box.width / WIDTH;
+  return [box.x + (WIDTH / 2 + (x - CENTRE_X) * SCALE) * k, box.y + (GROUND_Y - y * SCALE) * k];
+}
+async function drag(page: Page, from: [number, number], to: [number, number]): Promise<void> {
+  const a = await toPage(page, from), b = await toPage(page, to);
+  await page.mouse.move(...a);
+  await page.mouse.down();
+  await page.mouse.move((a[0] + b[0]) / 2, (a[1] + b[1]) / 2, { steps: 4 });
+  await page.mouse.move(...b, { steps: 4 });
+  await page.mouse.up();
+}
+async function click(page: Page, at: [number, number]): Promise<void> {
+  await page.mouse.click(...await toPage(page, at));
+}
+const creatureJson = (page: Page) => page.evaluate(() => JSON.stringify(window.windupApp!.doc().creature, null, 2) + '\n');
+const steps = (page: Page) => page.evaluate(() => window.windupApp!.store.historySteps);
+async function standStatus(page: Page): Promise<string> {
+  await page.waitForFunction(() => /^(stands|falls)$/.test(document.querySelector('[data-testid="stand-test"]')!.getAttribute('data-status') ?? ''));
+  return (await page.getByTestId('stand-test').getAttribute('data-status'))!;
+}
+
+describe('Build mode', () => {
+  it('draws a three-link toy with the mouse, stands it, winds it up, exports, autosaves and shares it', async () => {
+    const app = await openApp(env.browser(), env.url());
+    const { page } = app;
+    try {
+      await page.getByTestId('build').click();
+      await page.getByTestId('build-new').click();
+      expect(await page.getByTestId('build-canvas').isVisible()).toBe(true);
+      const before = await steps(page);
+
+      // The root: 6 cm along the ground.
+      await drag(page, [0.05, 0], [0.11, 0.003]); // snapped to 15° and 1 cm: flat
+      await page.waitForFunction(() => window.windupApp!.doc().creature.name === 'my toy');
+      // An arm up from the base's middle; then (nothing selected) a forearm from the arm's tip.
+      await drag(page, [0.08, 0.002], [0.081, 0.06]);
+      await click(page, [0.3, 0.1]);
+      await drag(page, [0.08, 0.06], [0.13, 0.062]);
+      let doc = await page.evaluate(() => window.windupApp!.doc().creature);
+      expect(doc.links.map((l) => [l.name, l.length])).toEqual([['body', 0.06], ['link1', 0.06], ['link2', 0.05]]);
+      expect(doc.initial.jointDeg).toEqual({ joint1: 90, joint2: -90 });
+      expect(await steps(page)).toBe(before + 3); // one undo step per link
+
+      // A contact on the forearm's middle: select it, click it again.
+      await click(page, [0.105, 0.06]);
+      await click(page, [0.105, 0.06]);
+      doc = await page.evaluate(() => window.windupApp!.doc().creature);
+      expect(doc.links[2].contacts).toEqual([[0.05, 0], [0.025, 0]]);
+
+      // Joint 2 passive: click its dot, pick "passive" in the form.
+      await click(page, [0.08, 0.06]);
+      await page.getByTestId('build-field-kind').selectOption('passive');
+      await page.waitForFunction(() => !!window.windupApp!.doc().creature.joints[1].passive);
+      expect(await standStatus(page)).toBe('stands');
+      expect(await page.getByTestId('stand-test').textContent()).toMatch(/^stands: the root moves \d\.\d\d mm/);
+      console.log(`stand test: ${await page.getByTestId('stand-test').textContent()} in ${await page.getByTestId('stand-test').getAttribute('data-ms')} ms`);
+      await page.screenshot({ path: `${SCREENSHOTS}build-lamp.png` });
+
+      // A bad value is refused next to its field, and the document does not change.
+      const kept = await creatureJson(page);
+      await page.getByTestId('build-field-kd').fill('-1');
+      await page.getByTestId('build-field-kd').press('Tab');
+      await page.waitForFunction(() => /joint “joint2”/.test(document.querySelector('[data-testid="build-error"]')!.textContent ?? ''));
+      expect(await creatureJson(page)).toBe(kept);
+      await page.screenshot({ path: `${SCREENSHOTS}build-error.png` });
+
+      // Export: byte for byte the document's creature.
+      const [dl] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-creature').click()]);
+      expect(await readFile((await dl.path())!, 'utf8')).toBe(kept);
+
+      // Wind it up: the Optimise tab, with a gallery of random gaits for this creature.
+      await page.getByTestId('wind-up').click();
+      await page.waitForFunction(() => document.querySelectorAll('[data-testid="gallery-item"]').length > 0, null, { timeout: 120_000 });
+      expect(await page.getByTestId('gallery-caption').textContent()).toMatch(/my toy/);
+      expect(await page.locator('#panel-optimise').isVisible()).toBe(true);
+      await page.screenshot({ path: `${SCREENSHOTS}build-wound-up.png` });
+
+      // Reload: the autosave brings the same creature back.
+      await page.waitForTimeout(1000); // past the autosave's delay
+      const share = await page.getByTestId('share-link').getAttribute('href');
+      await page.reload();
+      await page.waitForFunction(() => window.windupApp?.doc().creature.name === 'my toy', null, { timeout: WAIT });
+      expect(await creatureJson(page)).toBe(kept);
+
+      // Its share link, in a fresh context: the same creature.
+      const other = await openApp(env.browser(), share!);
+      try {
+        expect(await creatureJson(other.page)).toBe(kept);
+      } finally {
+        await other.close();
+      }
+      expect(app.problems).toEqual([]);
+    } finally {
+      await app.close();
+    }
+  }, 240_000);
+});
