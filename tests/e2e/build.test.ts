@@ -79,7 +79,7 @@ describe('Build mode', () => {
       const kept = await creatureJson(page);
       await page.getByTestId('build-field-kd').fill('-1');
       await page.getByTestId('build-field-kd').press('Tab');
-      await page.waitForFunction(() => /joint “joint2”/.test(document.querySelector('[data-testid="build-error"]')!.textContent ?? ''));
+      await page.waitForFunction(() => /joint “joint2”.*not applied/.test(document.querySelector('[data-testid="build-error"]')!.textContent ?? ''));
       expect(await creatureJson(page)).toBe(kept);
       await page.screenshot({ path: `${SCREENSHOTS}build-error.png` });
 

@@ -34,7 +34,7 @@ export class BuildCanvas {
   private readonly ctx: CanvasRenderingContext2D;
   private creature: CreatureFile | null = null;
   private poses = new Map<string, LinkPose>();
-  private camera: Camera = { scale: BLANK_SCALE, centreX: 0.2, groundY: 312 };
+  private camera: Camera;
   private press: Press | null = null;
   selection: Selection = null;
   fault: string | null = null; // the link an error points at
@@ -47,13 +47,18 @@ export class BuildCanvas {
     this.el.dataset.testid = 'build-canvas';
     this.el.setAttribute('aria-label', 'Build canvas: drag from empty ground to draw the first link, drag from a link to draw a child, click a link or joint to select it');
     this.ctx = this.el.getContext('2d')!;
-    this.camera.groundY = under.height * 0.78;
-    this.camera.centreX = under.width / 2 / BLANK_SCALE - 0.05;
+    this.camera = this.blankCamera();
     this.bind();
   }
 
-  /** Shows `creature` (null: a blank page); `refit` fits the camera to it. */
+  /** A blank page's view: 2000 px/m, x = 0 m a little left of the middle, the ground 78 % down. */
+  private blankCamera(): Camera {
+    return { scale: BLANK_SCALE, centreX: this.el.width / 2 / BLANK_SCALE - 0.05, groundY: this.el.height * 0.78 };
+  }
+
+  /** Shows `creature` (null: a blank page, in the blank view); `refit` fits the camera to it. */
   show(creature: CreatureFile | null, refit = false): void {
+    if (!creature) this.camera = this.blankCamera();
     this.creature = creature;
     this.poses = creature ? linkPoses(creature) : new Map();
     if (refit && creature) {

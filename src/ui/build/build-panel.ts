@@ -6,21 +6,36 @@
 // drawn, so the store's document stays the last valid creature meanwhile. "Wind it up" opens the
 // Optimise tab and starts a short random phase for the creature.
 import { serialiseCreature } from '../../formats/index.ts';
-import type { CreatureFile, Vec2 } from '../../formats/types.ts';
+import type { CreatureFile, GaitFile, Vec2 } from '../../formats/types.ts';
 import { download, h } from '../dom.ts';
 import { fitGait } from '../fit-gait.ts';
 import type { OptimiseSettings } from '../optimise-panel.ts';
 import type { AppContext } from '../panels.ts';
 import { BuildCanvas, type Selection } from './build-canvas.ts';
 import { selectionForm, worldForm, type Apply } from './build-form.ts';
-import { addChild, moveEnd, newCreature, putContact, type Edit } from './designer.ts';
-import { standTest } from './stand-test.ts';
+import { addChild, jointDeg, moveEnd, newCreature, putContact, type Edit } from './designer.ts';
+import { makeStandTester } from './stand-test.ts';
 
 const STAND_DEBOUNCE_MS = 150;
 /** "Wind it up": a short random phase, the gallery its result (the Optimise panel's fields). */
 export const WIND_UP_SETTINGS = { random: 24, keep: 6, from: 'random', trials: 0, runs: 1 };
 const NEW_NAME = 'my toy';
 const slug = (s: string) => s.toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '') || 'creature';
+
+/** The gait's first pose takes each joint's angle where the drawing changed it (a new joint, a moved
+ *  end), so that the stand test holds what is drawn. Other poses are the gait's own. */
+function holdDrawn(before: CreatureFile, after: CreatureFile, gait: GaitFile): GaitFile {
+  const pose = gait.poses[0];
+  if (!pose) return gait;
+  for (const j of after.joints) {
+    if (!j.actuator) continue;
+    const old = before.joints.find((x) => x.name === j.name);
+    const deg = jointDeg(after, j);
+    if (old && jointDeg(before, old) === deg) continue;
+    pose[j.name] = Math.min(j.actuator.maxDeg, Math.max(j.actuator.minDeg, deg));
+  }
+  return gait;
+}
 
 export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: OptimiseSettings): void {
   const { store, live } = ctx;
@@ -68,32 +83,30 @@ export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: Opt
   function apply(label: string, op: (c: CreatureFile) => Edit, after?: Selection | 'new-child'): void {
     if (blank) return;
     const r = op(store.doc.creature);
-    if (!r.ok) return showError(r);
+    // Refused: the forms go back to the document's values, so a field never shows a number that
+    // is not the creature's; the error line says what was refused.
+    if (!r.ok) { refresh(); return showError({ ...r, error: `${r.error} — not applied` }); }
     error.textContent = '';
     canvas.fault = null;
     if (after === 'new-child') selection = { kind: 'link', name: r.creature.links.at(-1)!.name };
     else if (after !== undefined) selection = after;
-    store.edit(label, (d) => { d.creature = r.creature; d.gait = fitGait(r.creature, d.gait); });
+    const before = store.doc.creature;
+    store.edit(label, (d) => { d.creature = r.creature; d.gait = holdDrawn(before, r.creature, fitGait(r.creature, d.gait)); });
   }
   const applyForm: Apply = (label, op, after) => apply(label, op, after);
 
-  let standTimer: ReturnType<typeof setTimeout> | null = null;
+  const runStand = makeStandTester((r, ms) => {
+    if (blank) return;
+    stand.value = r.message;
+    stand.dataset.status = r.stands ? 'stands' : 'falls';
+    stand.dataset.ms = ms.toFixed(1);
+    stand.title = `2-s trial with the gait's first pose held (${ms.toFixed(0)} ms, in a worker)`;
+    if (!error.textContent) { canvas.fault = r.stands ? null : r.link ?? null; canvas.render(); }
+  }, STAND_DEBOUNCE_MS);
   function scheduleStand(): void {
-    if (standTimer) clearTimeout(standTimer);
     stand.value = 'testing…';
     stand.dataset.status = '';
-    standTimer = setTimeout(() => {
-      standTimer = null;
-      if (blank) return;
-      const t0 = performance.now();
-      const r = standTest(store.doc.creature, store.doc.gait);
-      const ms = performance.now() - t0;
-      stand.value = r.message;
-      stand.dataset.status = r.stands ? 'stands' : 'falls';
-      stand.dataset.ms = ms.toFixed(1);
-      stand.title = `2-s trial with the gait's first pose held (${ms.toFixed(0)} ms)`;
-      if (!error.textContent) { canvas.fault = r.stands ? null : r.link ?? null; canvas.render(); }
-    }, STAND_DEBOUNCE_MS);
+    runStand(store.doc.creature, store.doc.gait);
   }
 
   const isOpen = () => !root.hidden;

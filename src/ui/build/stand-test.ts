@@ -2,7 +2,7 @@
 // pose held. It stands when its root moves under 1 mm and no fragile link touches the ground (the
 // test of the shipped toys, tests/sim/new-toys.test.ts); otherwise the first thing to go wrong is
 // named: a fragile link touching, a link end with no contact point sinking through the ground, a
-// link tipping, or the root drifting. DOM-free; a 3-link toy takes a few ms.
+// root tipping, or the root drifting. A failure says when the gait's first pose is not the drawn one. DOM-free; a 3-link toy takes a few ms.
 import type { CreatureFile, GaitFile } from '../../formats/types.ts';
 import { compile, compileGait, createState, step } from '../../sim/index.ts';
 
@@ -22,6 +22,7 @@ export interface StandResult {
 export function standTest(creature: CreatureFile, gait: GaitFile): StandResult {
   const m = compile(creature);
   const pose = gait.poses[0] ?? {};
+  note = poseNote(creature, pose);
   const ctrl = compileGait(m, { ...gait, format: 'windup-gait/1', events: undefined, poses: [pose], durations: [STAND_SECONDS + 1], interpolation: 'hold' });
   const s = createState(m);
   const x0 = s.q[0], y0 = s.q[1];
@@ -46,8 +47,9 @@ export function standTest(creature: CreatureFile, gait: GaitFile): StandResult {
         const y = s.q[1] + s.oy[b] + s.sinA[b] * end;
         if (y < -SINK_DEPTH && !hasContactAt(b, end)) return fail(`${m.linkNames[b]} sinks into the ground at ${t} s (no contact point at its ${end === 0 ? 'start' : 'end'})`, m.linkNames[b], rootMove);
       }
-      if (Math.abs(s.angle[b] - angle0[b]) > TIP_DEG * DEG) return fail(`${m.linkNames[b]} tips over (turns ${TIP_DEG}°) at ${t} s`, m.linkNames[b], rootMove);
     }
+    // Only the root tips: the other links are meant to move to the held pose.
+    if (Math.abs(s.angle[0] - angle0[0]) > TIP_DEG * DEG) return fail(`${m.linkNames[0]} tips over (turns ${TIP_DEG}°) at ${t} s`, m.linkNames[0], rootMove);
   }
   if (!Number.isFinite(rootMove)) return fail('the simulation blew up: try a smaller time step or softer gains', undefined, rootMove);
   if (rootMove >= STAND_ROOT_MOVE) return fail(`the root ${m.linkNames[0]} moves ${(rootMove * 1000).toFixed(1)} mm in ${STAND_SECONDS} s`, m.linkNames[0], rootMove);
@@ -55,5 +57,51 @@ export function standTest(creature: CreatureFile, gait: GaitFile): StandResult {
 }
 
 function fail(message: string, link: string | undefined, rootMove: number): StandResult {
-  return { stands: false, message: `falls: ${message}`, link, rootMove };
+  return { stands: false, message: `falls: ${message}${note}`, link, rootMove };
+}
+
+/** Said after a failure: how far the held pose is from the drawn one (the joints then move). */
+let note = '';
+function poseNote(creature: CreatureFile, pose: Record<string, number>): string {
+  let worst = 0, name = '';
+  for (const j of creature.joints) {
+    if (!j.actuator || typeof pose[j.name] !== 'number') continue;
+    const drawn = creature.initial.jointDeg?.[j.name] ?? 0;
+    const d = Math.abs(pose[j.name] - drawn);
+    if (d > worst) { worst = d; name = j.name; }
+  }
+  return worst >= 1 ? ` (the gait's first pose differs from the drawn one: ${name} by ${worst.toFixed(0)}°)` : '';
+}
+
+/** Runs the stand test for the latest document in a worker (inline where workers fail) and calls
+ *  `show` with its answer; stale answers are dropped. */
+export function makeStandTester(show: (r: StandResult, ms: number) => void, delayMs = 150): (c: CreatureFile, g: GaitFile) => void {
+  let worker: Worker | null = null;
+  try {
+    worker = new Worker(new URL('./stand.worker.ts', import.meta.url), { type: 'module' });
+  } catch {
+    worker = null;
+  }
+  let latest = 0;
+  let last: [CreatureFile, GaitFile] | null = null;
+  const inline = (c: CreatureFile, g: GaitFile) => { const t0 = performance.now(); const r = standTest(c, g); show(r, performance.now() - t0); };
+  worker?.addEventListener('message', (e: MessageEvent<{ id: number; result: StandResult; ms: number }>) => {
+    if (e.data.id === latest) show(e.data.result, e.data.ms);
+  });
+  worker?.addEventListener('error', (e) => {
+    e.preventDefault();
+    worker = null;
+    if (last) inline(...last);
+  });
+  let timer: ReturnType<typeof setTimeout> | null = null;
+  return (c, g) => {
+    const id = ++latest;
+    last = [c, g];
+    if (timer) clearTimeout(timer);
+    timer = setTimeout(() => {
+      timer = null;
+      if (worker) worker.postMessage({ id, creature: c, gait: g });
+      else if (id === latest) inline(c, g);
+    }, delayMs);
+  };
 }
