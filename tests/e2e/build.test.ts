@@ -113,4 +113,36 @@ describe('Build mode', () => {
       await app.close();
     }
   }, 240_000);
+
+  it('tells which link fails the stand test, highlights it, and Undo brings the standing toy back', async () => {
+    const app = await openApp(env.browser(), env.url());
+    const { page } = app;
+    try {
+      await page.getByTestId('build').click();
+      await page.getByTestId('build-new').click();
+      await drag(page, [0.05, 0], [0.11, 0]);
+      await page.waitForFunction(() => window.windupApp!.doc().creature.name === 'my toy');
+      expect(await standStatus(page)).toBe('stands');
+      // A leg from the base's end straight down, 3 cm into the ground: it has no business there.
+      await drag(page, [0.11, 0], [0.11, -0.03]);
+      await page.waitForFunction(() => window.windupApp!.doc().creature.links.length === 2);
+      expect(await standStatus(page)).toBe('falls');
+      const said = await page.getByTestId('stand-test').textContent();
+      expect(said).toMatch(/^falls: link1 starts 30\.\d mm under the ground/);
+      console.log(`stand test of a leg in the ground: ${said}`);
+      await page.screenshot({ path: `${SCREENSHOTS}build-falls.png` });
+      await page.getByRole('button', { name: /Undo/ }).click();
+      await page.waitForFunction(() => window.windupApp!.doc().creature.links.length === 1);
+      expect(await standStatus(page)).toBe('stands');
+
+      // A shipped toy opens in Build mode too, at its initial pose.
+      await page.getByTestId('creature-select').selectOption({ label: 'trotter' });
+      await page.waitForFunction(() => window.windupApp!.doc().creature.name.toLowerCase() === 'trotter');
+      expect(['stands', 'falls']).toContain(await standStatus(page));
+      await page.screenshot({ path: `${SCREENSHOTS}build-trotter.png` });
+      expect(app.problems).toEqual([]);
+    } finally {
+      await app.close();
+    }
+  }, 120_000);
 });

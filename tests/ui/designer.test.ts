@@ -139,13 +139,16 @@ describe('designer', () => {
   });
 
   it('the stand test names a link that sinks, and a fragile link that touches', () => {
-    // An arm hanging down through the ground with no contact at its tip.
+    // A limp arm along the ground with no contact at its tip: it droops through the ground.
     let c = ok(newCreature('t', [0, 0], [0.06, 0]));
-    c = ok(addChild(c, 'body', [0.06, 0], [0.06, -0.03]));
+    c = ok(addChild(c, 'body', [0.06, 0], [0.12, 0]));
     c = ok(deleteContact(c, 'link1', 0));
+    c = ok(setJoint(c, 'joint1', { actuated: false, kp: 0.001, kd: 0.0001 }));
     const sinks = standTest(c, fitGait(c, null));
     expect(sinks).toMatchObject({ stands: false, link: 'link1' });
     expect(sinks.message).toMatch(/link1 sinks/);
+    const deep = ok(addChild(ok(newCreature('t', [0, 0], [0.06, 0])), 'body', [0.06, 0], [0.06, -0.03]));
+    expect(standTest(deep, fitGait(deep, null))).toMatchObject({ stands: false, link: 'link1', message: expect.stringMatching(/link1 starts 30\.0 mm under the ground/) });
     const fragile = ok(setLink(lamp(), 'body', { fragile: true }));
     expect(standTest(fragile, fitGait(fragile, null))).toMatchObject({ stands: false, link: 'body' });
   });

@@ -47,7 +47,7 @@ export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: Opt
       const r = newCreature(NEW_NAME, a, b);
       if (!r.ok) return showError(r);
       blank = false;
-      selection = { kind: 'link', name: r.creature.root };
+      selection = null; // nothing selected: a drag from the new link's tip draws the next one
       store.edit('new creature', (d) => { d.creature = r.creature; d.gait = fitGait(r.creature, null); });
     },
     drawChild: (parent, a, b) => apply('add link', (c) => addChild(c, parent, a, b), 'new-child'),
@@ -88,7 +88,7 @@ export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: Opt
     if (!r.ok) { refresh(); return showError({ ...r, error: `${r.error} — not applied` }); }
     error.textContent = '';
     canvas.fault = null;
-    if (after === 'new-child') selection = { kind: 'link', name: r.creature.links.at(-1)!.name };
+    if (after === 'new-child') selection = null; // as after the root: the next drag can start at its tip
     else if (after !== undefined) selection = after;
     const before = store.doc.creature;
     store.edit(label, (d) => { d.creature = r.creature; d.gait = holdDrawn(before, r.creature, fitGait(r.creature, d.gait)); });

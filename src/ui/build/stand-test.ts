@@ -34,6 +34,13 @@ export function standTest(creature: CreatureFile, gait: GaitFile): StandResult {
     for (let i = 0; i < m.nContact; i++) if (m.contactBody[i] === b && Math.abs(m.contactX[i] - end) < 1e-9) return true;
     return false;
   };
+  // Drawn into the ground: said as such, not as the jump the ground's spring then gives it.
+  for (let b = 0; b < m.nBody; b++) {
+    let low = Infinity;
+    for (const end of [0, m.length[b]]) low = Math.min(low, s.oy[b] + s.sinA[b] * end);
+    for (let i = 0; i < m.nContact; i++) if (m.contactBody[i] === b) low = Math.min(low, s.contactRy[i]);
+    if (y0 + low < -SINK_DEPTH) return fail(`${m.linkNames[b]} starts ${(-(y0 + low) * 1000).toFixed(1)} mm under the ground`, m.linkNames[b], 0);
+  }
   for (let k = 1; k < steps; k++) {
     step(m, s, ctrl);
     rootMove = Math.max(rootMove, Math.hypot(s.q[0] - x0, s.q[1] - y0));
