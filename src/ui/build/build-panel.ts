@@ -40,6 +40,7 @@ function holdDrawn(before: CreatureFile, after: CreatureFile, gait: GaitFile): G
 export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: OptimiseSettings): void {
   const { store, live } = ctx;
   let blank = false;
+  let shownName = store.doc.creature.name; // the creature the build canvas shows (a new one refits)
   let selection: Selection = null;
   const canvas = new BuildCanvas(live.canvas, {
     drawRoot: (a, b) => {
@@ -47,6 +48,7 @@ export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: Opt
       const r = newCreature(NEW_NAME, a, b);
       if (!r.ok) return showError(r);
       blank = false;
+      shownName = r.creature.name; // drawn here: the view stays where it was drawn
       selection = null; // nothing selected: a drag from the new link's tip draws the next one
       store.edit('new creature', (d) => { d.creature = r.creature; d.gait = fitGait(r.creature, null); });
     },
@@ -70,7 +72,7 @@ export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: Opt
     h('h2', { text: 'Build' }),
     h('div', { class: 'row' }, newButton, exportButton, windUp),
     h('p', { class: 'hint', text: 'Drag on empty ground to draw the first link; drag from any point of a link to draw a child (its joint gets a motor). Snaps to 1 cm and 15°; hold Alt to draw freely.' }),
-    h('div', { class: 'row' }, h('span', { text: 'Stand test: ' }), stand), error,
+    h('p', { class: 'stand-line' }, 'Stand test: ', stand), error,
     form, h('h3', { text: 'World' }), world);
 
   function showError(e: Extract<Edit, { ok: false }>): void {
@@ -131,11 +133,14 @@ export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: Opt
     world.replaceChildren(worldForm(c, applyForm));
   }
 
-  store.subscribe((_doc, change) => {
+  store.subscribe((doc, change) => {
     if (change !== 'edit') { error.textContent = ''; canvas.fault = null; }
+    // Another creature (the menu, a file, a link) gets a fresh view, as the live view does.
+    const other = doc.creature.name !== shownName;
+    shownName = doc.creature.name;
     if (!isOpen()) return;
-    blank = false;
-    refresh(change === 'load');
+    blank = false; // any new document (a creature picked, an undo) ends a blank page
+    refresh(other || change === 'load');
     scheduleStand();
   });
 
