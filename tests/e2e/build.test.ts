@@ -66,6 +66,20 @@ describe('Build mode', () => {
       doc = await page.evaluate(() => window.windupApp!.doc().creature);
       expect(doc.links[2].contacts).toEqual([[0.05, 0], [0.025, 0]]);
 
+      // Delete the contact with the keyboard (click it, Delete), and Undo brings it back.
+      await click(page, [0.105, 0.06]);
+      await page.keyboard.press('Delete');
+      await page.waitForFunction(() => window.windupApp!.doc().creature.links[2].contacts!.length === 1);
+      await page.getByRole('button', { name: /Undo/ }).click();
+      await page.waitForFunction(() => window.windupApp!.doc().creature.links[2].contacts!.length === 2);
+
+      // Joint 1's range: select it, drag the arc's max handle from 135° to 150° (28 px from the joint).
+      await click(page, [0.08, 0]);
+      const arc = 28 / SCALE, at = (deg: number): [number, number] => [0.08 + arc * Math.cos(deg * Math.PI / 180), arc * Math.sin(deg * Math.PI / 180)];
+      await drag(page, at(135), at(150));
+      await page.waitForFunction(() => window.windupApp!.doc().creature.joints[0].actuator!.maxDeg === 150);
+      await page.screenshot({ path: `${SCREENSHOTS}build-joint-range.png` });
+
       // Joint 2 passive: click its dot, pick "passive" in the form.
       await click(page, [0.08, 0.06]);
       await page.getByTestId('build-field-kind').selectOption('passive');

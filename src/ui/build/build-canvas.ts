@@ -3,7 +3,8 @@
 // gestures become designer requests: a drag from empty space draws the root (blank page only),
 // from a point of a link a child, from the selected link's far end moves it, from one of its
 // contacts moves the contact; a click selects a link or joint, and on the selected link adds a
-// contact. Points snap to a 1-cm grid and 15° angles unless Alt is held.
+// contact; a selected motor's range arc has two handles to drag. Points snap to a 1-cm grid and
+// 15° angles (range handles to 5°) unless Alt is held; Delete removes the selected link or contact.
 import type { CreatureFile, Vec2 } from '../../formats/types.ts';
 import { compile, createState, updateKinematics } from '../../sim/index.ts';
 import { drawScene, fitCamera, type Camera } from '../render-creature.ts';
@@ -17,6 +18,8 @@ export interface CanvasRequests {
   moveEnd(link: string, b: Vec2): void;
   moveContact(link: string, index: number, w: Vec2): void;
   addContact(link: string, w: Vec2): void;
+  setRange(joint: string, end: 'minDeg' | 'maxDeg', deg: number): void;
+  deleteSelected(): void;
   select(s: Selection): void;
 }
 
@@ -26,8 +29,10 @@ const HIT_PX = 10; // px: a press this close to a link, joint or handle takes it
 const CLICK_PX = 5; // px: a press that moves less is a click
 const BLANK_SCALE = 2000; // px/m of a blank page: 48 cm across a 960-px canvas
 const SELECT = '#7a4fb5', FAULT = '#d0021b';
+const ARC_PX = 28; // radius of a selected joint's range arc
+const RANGE_STEP = 5; // degrees: range handles snap to this unless Alt is held
 
-type Press = { kind: 'root' | 'child' | 'end' | 'contact' | 'select'; link?: string; joint?: string; index?: number; at: Vec2; px: Vec2; now: Vec2; alt: boolean; moved: boolean };
+type Press = { kind: 'root' | 'child' | 'end' | 'contact' | 'select' | 'range'; end?: 'minDeg' | 'maxDeg'; link?: string; joint?: string; index?: number; at: Vec2; px: Vec2; now: Vec2; alt: boolean; moved: boolean };
 
 export class BuildCanvas {
   readonly el: HTMLCanvasElement;
@@ -47,6 +52,11 @@ export class BuildCanvas {
     this.el.dataset.testid = 'build-canvas';
     this.el.setAttribute('aria-label', 'Build canvas: drag from empty ground to draw the first link, drag from a link to draw a child, click a link or joint to select it');
     this.ctx = this.el.getContext('2d')!;
+    this.el.tabIndex = 0; // focusable: Delete removes the selected link (with its subtree) or contact
+    this.el.addEventListener('keydown', (e) => {
+      if ((e.key === 'Delete' || e.key === 'Backspace') && this.selection) { e.preventDefault(); this.req.deleteSelected(); }
+      if (e.code === 'Space') { e.preventDefault(); e.stopPropagation(); } // the live view stays paused under Build
+    });
     this.camera = this.blankCamera();
     this.bind();
   }
@@ -131,8 +141,8 @@ export class BuildCanvas {
       const { w, px } = this.world(e);
       const alt = e.altKey;
       const sel = this.selectedLink();
-      let press: Press | null = null;
-      if (sel) {
+      let press: Press | null = this.rangePress(w, px, alt);
+      if (!press && sel) {
         const p = this.poses.get(sel)!;
         const tip = toWorld(p, [p.length, 0]);
         if (this.pxDist(tip, w) < HIT_PX) press = { kind: 'end', link: sel, at: [p.x, p.y], px, now: w, alt, moved: false };
@@ -149,6 +159,7 @@ export class BuildCanvas {
         else press = { kind: this.creature ? 'select' : 'root', at: this.snapStart(w, alt), px, now: w, alt, moved: false };
       }
       this.press = press;
+      c.focus();
       c.setPointerCapture(e.pointerId);
       e.preventDefault();
     });
@@ -173,7 +184,48 @@ export class BuildCanvas {
     c.addEventListener('pointercancel', () => { this.press = null; this.render(); });
   }
 
+  /** The selected actuated joint: its world position, its parent's angle and its range. */
+  private selectedRange(): { joint: string; x: number; y: number; parentAngle: number; min: number; max: number } | null {
+    const s = this.selection;
+    if (s?.kind !== 'joint') return null;
+    const j = this.creature?.joints.find((x) => x.name === s.name);
+    const p = j && this.poses.get(j.child), parent = j && this.poses.get(j.parent);
+    if (!j?.actuator || !p || !parent) return null;
+    return { joint: j.name, x: p.x, y: p.y, parentAngle: parent.angle, min: j.actuator.minDeg, max: j.actuator.maxDeg };
+  }
+
+  private handleAt(r: NonNullable<ReturnType<BuildCanvas['selectedRange']>>, deg: number): Vec2 {
+    const a = r.parentAngle + (deg * Math.PI) / 180;
+    return [this.X(r.x) + ARC_PX * Math.cos(a), this.Y(r.y) - ARC_PX * Math.sin(a)];
+  }
+
+  /** A press on one of the selected joint's two range handles. */
+  private rangePress(w: Vec2, px: Vec2, alt: boolean): Press | null {
+    const r = this.selectedRange();
+    if (!r) return null;
+    for (const end of ['maxDeg', 'minDeg'] as const) {
+      const [hx, hy] = this.handleAt(r, end === 'minDeg' ? r.min : r.max);
+      if (Math.hypot(hx - px[0], hy - px[1]) < HIT_PX * 0.8) return { kind: 'range', end, link: r.joint, at: w, px, now: w, alt, moved: false };
+    }
+    return null;
+  }
+
+  /** The joint angle (deg) a range handle dragged to w stands for, nearest the handle's old value. */
+  private rangeDeg(w: Vec2, end: 'minDeg' | 'maxDeg', alt: boolean): number | null {
+    const r = this.selectedRange();
+    if (!r) return null;
+    let d = (Math.atan2(w[1] - r.y, w[0] - r.x) - r.parentAngle) / (Math.PI / 180);
+    const old = end === 'minDeg' ? r.min : r.max;
+    d += 360 * Math.round((old - d) / 360);
+    return alt ? Number(d.toFixed(1)) : Math.round(d / RANGE_STEP) * RANGE_STEP;
+  }
+
   private finish(p: Press, w: Vec2): void {
+    if (p.kind === 'range') {
+      const d = p.moved ? this.rangeDeg(w, p.end!, p.alt) : null;
+      if (d !== null) this.req.setRange(p.link!, p.end!, d);
+      return;
+    }
     const end = this.snapEnd(p.at, w, p.alt);
     if (p.moved && p.kind === 'root') return this.req.drawRoot(p.at, end);
     if (p.moved && p.kind === 'child') return this.req.drawChild(p.link!, p.at, end);
@@ -261,13 +313,21 @@ export class BuildCanvas {
       const j = this.creature?.joints.find((x) => x.name === s.name);
       const p = j && this.poses.get(j.child);
       const parent = j && this.poses.get(j.parent);
-      if (j && p && parent) this.drawArc(p, parent.angle, j.actuator ? [j.actuator.minDeg, j.actuator.maxDeg] : null);
+      if (j && p && parent) {
+        let range: [number, number] | null = j.actuator ? [j.actuator.minDeg, j.actuator.maxDeg] : null;
+        const pr = this.press;
+        if (range && pr?.kind === 'range' && pr.moved) {
+          const d = this.rangeDeg(pr.now, pr.end!, pr.alt);
+          if (d !== null) range = pr.end === 'minDeg' ? [d, range[1]] : [range[0], d];
+        }
+        this.drawArc(p, parent.angle, range);
+      }
     }
   }
 
   /** The joint's range drawn as an arc about it, from the parent's direction. */
   private drawArc(p: LinkPose, parentAngle: number, range: [number, number] | null): void {
-    const ctx = this.ctx, r = 28, x = this.X(p.x), y = this.Y(p.y);
+    const ctx = this.ctx, r = ARC_PX, x = this.X(p.x), y = this.Y(p.y);
     ctx.save();
     ctx.strokeStyle = SELECT;
     ctx.lineWidth = 3;
@@ -276,6 +336,18 @@ export class BuildCanvas {
       const a0 = parentAngle + (range[0] * Math.PI) / 180, a1 = parentAngle + (range[1] * Math.PI) / 180;
       ctx.arc(x, y, r, -a1, -a0); // canvas y points down: angles flip
       ctx.stroke();
+      // The two handles (min hollow, max filled) and the range in degrees.
+      ctx.fillStyle = SELECT;
+      ctx.font = '12px system-ui, sans-serif';
+      for (const [a, filled, deg] of [[a0, false, range[0]], [a1, true, range[1]]] as const) {
+        const hx = x + r * Math.cos(a), hy = y - r * Math.sin(a);
+        ctx.beginPath();
+        ctx.arc(hx, hy, 5, 0, 2 * Math.PI);
+        if (filled) ctx.fill();
+        else { ctx.fillStyle = '#fff'; ctx.fill(); ctx.fillStyle = SELECT; }
+        ctx.stroke();
+        ctx.fillText(`${deg}°`, x + (r + 12) * Math.cos(a) - 10, y - (r + 12) * Math.sin(a) + 4);
+      }
     }
     ctx.beginPath();
     ctx.arc(x, y, 8, 0, 2 * Math.PI);

@@ -13,7 +13,7 @@ import type { OptimiseSettings } from '../optimise-panel.ts';
 import type { AppContext } from '../panels.ts';
 import { BuildCanvas, type Selection } from './build-canvas.ts';
 import { selectionForm, worldForm, type Apply } from './build-form.ts';
-import { addChild, jointDeg, moveEnd, newCreature, putContact, type Edit } from './designer.ts';
+import { addChild, deleteContact, deleteLink, jointDeg, moveEnd, newCreature, putContact, setJoint, type Edit } from './designer.ts';
 import { makeStandTester } from './stand-test.ts';
 
 const STAND_DEBOUNCE_MS = 150;
@@ -56,6 +56,12 @@ export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: Opt
     moveEnd: (link, b: Vec2) => apply(`move ${link}`, (c) => moveEnd(c, link, b)),
     moveContact: (link, i, w) => apply(`move contact of ${link}`, (c) => putContact(c, link, i, w)),
     addContact: (link, w) => apply(`add contact to ${link}`, (c) => putContact(c, link, -1, w), { kind: 'link', name: link }),
+    setRange: (joint, end, deg) => apply(`${joint} range`, (c) => setJoint(c, joint, { [end]: deg })),
+    deleteSelected: () => {
+      const s = selection;
+      if (s?.kind === 'contact') apply(`delete contact of ${s.link}`, (c) => deleteContact(c, s.link, s.index), { kind: 'link', name: s.link });
+      else if (s?.kind === 'link') apply(`delete ${s.name}`, (c) => deleteLink(c, s.name), null);
+    },
     select: (s) => { selection = s; refresh(); },
   });
   canvas.el.hidden = true;
