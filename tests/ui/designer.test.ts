@@ -113,9 +113,17 @@ describe('designer', () => {
     const dup = ok(copyLimb(lamp(), 'link1', 'duplicate'));
     expect(dup.links.map((l) => l.name)).toEqual(['body', 'link1', 'link2', 'link3', 'link4']);
     close(end(dup, 'link4'), end(dup, 'link2'));
-    const cheetah = parseCreatureText(readFileSync('public/creatures/bounder.json', 'utf8'));
-    if (!cheetah.ok) throw new Error(cheetah.errors[0]);
-    const b = cheetah.value;
+    for (const toy of ['bounder', 'trotter']) mirrorsLeg(toy);
+  });
+});
+
+/** Mirrors the rear leg of a shipped toy (the bounder's hips are on its axis, the trotter's on its
+ *  box's underside) and checks the copy against the reflection of the original across the body's middle. */
+function mirrorsLeg(toy: string): void {
+  {
+    const file = parseCreatureText(readFileSync(`public/creatures/${toy}.json`, 'utf8'));
+    if (!file.ok) throw new Error(file.errors[0]);
+    const b = file.value;
     const hip = b.joints.find((j) => j.parentAnchor[0] < b.links.find((l) => l.name === b.root)!.length / 2 && j.parent === b.root)!;
     const m = ok(copyLimb(b, hip.child, 'mirror'));
     const copy = m.joints[m.joints.length - 2];
@@ -128,8 +136,14 @@ describe('designer', () => {
     const newFoot = end(m, m.joints.at(-1)!.child);
     expect(newFoot[0]).toBeCloseTo(2 * cx - oldFoot[0], 6);
     expect(newFoot[1]).toBeCloseTo(oldFoot[1], 6);
+    const newKnee = linkPoses(m).get(m.joints.at(-1)!.child)!, oldKnee = linkPoses(m).get(m.joints.find((j) => j.parent === hip.child)!.child)!;
+    expect(newKnee.x).toBeCloseTo(2 * cx - oldKnee.x, 6); // the hips too: reflected, on the same side of the body
+    expect(newKnee.y).toBeCloseTo(oldKnee.y, 6);
     expect(copyLimb(b, b.root, 'mirror').ok).toBe(false);
-  });
+  }
+}
+
+describe('designer, continued', () => {
 
   it('sets gravity, ground and dt within the file limits', () => {
     const c = ok(setWorld(lamp(), { gravity: 3.7, friction: 0.5, stiffness: 4000, damping: 20, dt: 5e-5 }));

@@ -252,8 +252,8 @@ export function deleteLink(c: CreatureFile, name: string): Edit {
 /**
  * Copies the limb hanging from link `name` (its subtree and the joint into it) onto the same
  * parent: `duplicate` at the same place (a near and a far leg), `mirror` reflected across the
- * parent's middle (a rear leg becomes a front leg): anchor u → length − u, the first joint's angle
- * θ → 180° − θ, deeper joints θ → −θ, contacts (x, y) → (x, −y).
+ * parent's middle (a rear leg becomes a front leg): the first anchor (x, y) → (length − x, y), its
+ * joint's angle θ → 180° − θ, deeper joints θ → −θ; in the copied links (x, y) → (x, −y).
  */
 export function copyLimb(c: CreatureFile, name: string, how: 'duplicate' | 'mirror'): Edit {
   const top = c.joints.find((j) => j.child === name);
@@ -284,7 +284,9 @@ export function copyLimb(c: CreatureFile, name: string, how: 'duplicate' | 'mirr
     let flip = (d: number) => d;
     if (mirror) {
       flip = first ? (d) => 180 - d : (d) => -d;
-      if (first) copy.parentAnchor = [round(parentLen - j.parentAnchor[0]), -j.parentAnchor[1]];
+      // The first anchor is in the parent's frame, reflected across its middle (x → L − x); deeper
+      // ones are in mirrored links' frames, whose y axis is flipped.
+      if (first) copy.parentAnchor = [round(parentLen - j.parentAnchor[0]), j.parentAnchor[1]];
       else copy.parentAnchor = [j.parentAnchor[0], -j.parentAnchor[1]];
       if (copy.childAnchor) copy.childAnchor = [copy.childAnchor[0], -copy.childAnchor[1]];
     }
