@@ -137,6 +137,11 @@ describe('Build mode', () => {
       await drag(page, [0.05, 0], [0.11, 0]);
       await page.waitForFunction(() => window.windupApp!.doc().creature.name === 'my toy');
       expect(await standStatus(page)).toBe('stands');
+      // A second blank page over it makes a toy of another name.
+      await page.getByTestId('build-new').click();
+      await drag(page, [0.05, 0], [0.11, 0]);
+      await page.waitForFunction(() => window.windupApp!.doc().creature.name === 'my toy 2');
+      expect(await standStatus(page)).toBe('stands');
       // A leg from the base's end straight down, 3 cm into the ground: it has no business there.
       await drag(page, [0.11, 0], [0.11, -0.03]);
       await page.waitForFunction(() => window.windupApp!.doc().creature.links.length === 2);

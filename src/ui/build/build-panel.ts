@@ -10,6 +10,7 @@ import type { CreatureFile, GaitFile, Vec2 } from '../../formats/types.ts';
 import { download, h } from '../dom.ts';
 import { fitGait } from '../fit-gait.ts';
 import type { OptimiseSettings } from '../optimise-panel.ts';
+import { entryLabel } from '../shipped.ts';
 import type { AppContext } from '../panels.ts';
 import { BuildCanvas, type Selection } from './build-canvas.ts';
 import { selectionForm, worldForm, type Apply } from './build-form.ts';
@@ -45,7 +46,11 @@ export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: Opt
   const canvas = new BuildCanvas(live.canvas, {
     drawRoot: (a, b) => {
       if (!blank) return;
-      const r = newCreature(NEW_NAME, a, b);
+      // A name of its own, so that it never passes for the creature it replaces (or a shipped one).
+      const taken = new Set([store.doc.creature.name.toLowerCase(), ...ctx.entries.map((e) => entryLabel(e))]);
+      let name = NEW_NAME;
+      for (let i = 2; taken.has(name); i++) name = `${NEW_NAME} ${i}`;
+      const r = newCreature(name, a, b);
       if (!r.ok) return showError(r);
       blank = false;
       shownName = r.creature.name; // drawn here: the view stays where it was drawn
