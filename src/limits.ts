@@ -97,3 +97,8 @@ export const EDITOR_MS_DECIMALS = 2;
 export const NUDGE_DEG = 1;
 export const NUDGE_LARGE_DEG = 10;
 export const KEY_PUSH_SPEED = 0.3;
+
+/** Build mode (issue 10): a drag shorter than this (m) is a click, not a link; links at most
+ *  BUILD_MAX_LINK long (m), far beyond any toy on the canvas. */
+export const BUILD_MIN_LINK = 0.005;
+export const BUILD_MAX_LINK = 10;
