@@ -6,6 +6,7 @@ import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { expect } from 'vitest';
 import { main } from '../../src/cli/main.ts';
+import { csvParseRows } from 'd3';
 
 export const ROOT = fileURLToPath(new URL('../..', import.meta.url));
 export const LUXO = join(ROOT, 'public/creatures/luxo.json');
@@ -60,20 +61,7 @@ export function renamedLuxo(dir: string, name: string, creatureName = 'Luxo'): {
   return { creature, gait };
 }
 
-/** A minimal RFC 4180 reader (as tests/formats/csv.test.ts), to check that fields read back. */
+/** CSV read back by a real RFC 4180 reader (d3-dsv's, which the app already ships), row by row. */
 export function readCsv(text: string): string[][] {
-  const rows: string[][] = [];
-  let row: string[] = [], field = '', quoted = false;
-  for (let i = 0; i < text.length; i++) {
-    const ch = text[i];
-    if (quoted) {
-      if (ch === '"' && text[i + 1] === '"') { field += '"'; i++; }
-      else if (ch === '"') quoted = false;
-      else field += ch;
-    } else if (ch === '"') quoted = true;
-    else if (ch === ',') { row.push(field); field = ''; }
-    else if (ch === '\n') { row.push(field); rows.push(row); row = []; field = ''; }
-    else field += ch;
-  }
-  return rows;
+  return csvParseRows(text);
 }

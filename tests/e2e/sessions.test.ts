@@ -240,48 +240,39 @@ describe('autosave sessions in Chromium', () => {
   }, 120_000);
 });
 
-describe('imports over the file limit in Chromium', () => {
-  it('a 9 MB file is refused from its size with the work kept, and nothing is saved', async () => {
-    const a = await openApp(env.browser(), env.url());
-    try {
-      const { page } = a;
-      await setA2(page, -90);
-      const work = await doc(page);
-      const before = await stored(page);
-      await page.getByRole('tab', { name: 'Creature' }).click();
-      await page.getByTestId('import-file').setInputFiles({ name: 'huge.json', mimeType: 'application/json', buffer: Buffer.alloc(9 * 1024 * 1024, 32) });
-      await page.waitForFunction(() => /huge\.json/.test(document.querySelector('[data-testid="errors"]')!.textContent ?? ''));
-      expect(await page.getByTestId('errors').textContent()).toContain('the file is 9.0 MB, over the 8.0 MB limit of creature and gait files');
-      expect(await doc(page)).toEqual(work);
-      await page.waitForTimeout(600);
-      const states = (x: Record<string, string>) => Object.values(x).map((v) => JSON.stringify(JSON.parse(v).state));
-      expect(states(await stored(page))).toEqual(states(before)); // only the open panel (ui) may have been saved
-      expect(a.problems).toEqual([]);
-    } finally {
-      await a.close();
-    }
-  }, 60_000);
-});
+/** Imports `buffer` as a file named `name` after an edit: the error names the file and contains
+ *  `message`, the work is unchanged, and no new state is saved (only the open panel, ui, may be). */
+async function importRefused(name: string, buffer: Buffer, message: string): Promise<void> {
+  const a = await openApp(env.browser(), env.url());
+  try {
+    const { page } = a;
+    await setA2(page, -90);
+    const work = await doc(page);
+    const before = await stored(page);
+    await page.getByRole('tab', { name: 'Creature' }).click();
+    await page.getByTestId('import-file').setInputFiles({ name, mimeType: 'application/json', buffer });
+    await page.waitForFunction((n) => (document.querySelector('[data-testid="errors"]')!.textContent ?? '').includes(n), name);
+    expect(await page.getByTestId('errors').textContent()).toContain(message);
+    expect(await doc(page)).toEqual(work);
+    await page.waitForTimeout(600);
+    const states = (x: Record<string, string>) => Object.values(x).map((v) => JSON.stringify(JSON.parse(v).state));
+    expect(states(await stored(page))).toEqual(states(before));
+    expect(a.problems).toEqual([]);
+  } finally {
+    await a.close();
+  }
+}
 
-describe('a file that is not UTF-8', () => {
-  it('is refused with the offset of the bad byte, the work kept (never read with U+FFFD in a name)', async () => {
-    const a = await openApp(env.browser(), env.url());
-    try {
-      const { page } = a;
-      await setA2(page, -90);
-      const work = await doc(page);
-      const text = readFileSync('public/creatures/luxo.json');
-      const at = text.indexOf('"Luxo"') + 2;
-      const bytes = Buffer.concat([text.subarray(0, at), Buffer.from([0xff]), text.subarray(at)]);
-      await page.getByRole('tab', { name: 'Creature' }).click();
-      await page.getByTestId('import-file').setInputFiles({ name: 'latin1.json', mimeType: 'application/json', buffer: bytes });
-      await page.waitForFunction(() => /latin1\.json/.test(document.querySelector('[data-testid="errors"]')!.textContent ?? ''));
-      expect(await page.getByTestId('errors').textContent()).toContain(`not UTF-8 text (byte 0xff at offset ${at}); save the file as UTF-8`);
-      expect(await doc(page)).toEqual(work);
-      expect(a.problems).toEqual([]);
-    } finally {
-      await a.close();
-    }
+describe('imports the app refuses, the work kept', () => {
+  it('a 9 MB file is refused from its size, and nothing is saved', async () => {
+    await importRefused('huge.json', Buffer.alloc(9 * 1024 * 1024, 32), 'the file is 9.0 MB, over the 8.0 MB limit of creature and gait files');
+  }, 60_000);
+
+  it('a file that is not UTF-8 is refused with the offset of the bad byte (never read with U+FFFD in a name)', async () => {
+    const text = readFileSync('public/creatures/luxo.json');
+    const at = text.indexOf('"Luxo"') + 2;
+    const bytes = Buffer.concat([text.subarray(0, at), Buffer.from([0xff]), text.subarray(at)]);
+    await importRefused('latin1.json', bytes, `not UTF-8 text (byte 0xff at offset ${at}); save the file as UTF-8`);
   }, 60_000);
 });
 

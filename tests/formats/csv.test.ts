@@ -1,23 +1,9 @@
+import { csvParseRows } from 'd3';
 import { describe, expect, it } from 'vitest';
 import { csvField, csvTable } from '../../src/formats/csv.ts';
 
-// A minimal RFC 4180 reader, to check that what we write reads back field for field.
-function readCsv(text: string): string[][] {
-  const rows: string[][] = [];
-  let row: string[] = [], field = '', quoted = false;
-  for (let i = 0; i < text.length; i++) {
-    const ch = text[i];
-    if (quoted) {
-      if (ch === '"' && text[i + 1] === '"') { field += '"'; i++; }
-      else if (ch === '"') quoted = false;
-      else field += ch;
-    } else if (ch === '"') quoted = true;
-    else if (ch === ',') { row.push(field); field = ''; }
-    else if (ch === '\n') { row.push(field); rows.push(row); row = []; field = ''; }
-    else field += ch;
-  }
-  return rows;
-}
+// Read back by a real RFC 4180 reader: d3-dsv's (part of d3, which the app ships).
+const readCsv = (text: string) => csvParseRows(text);
 
 describe('csv', () => {
   it('quotes commas, quotes and line breaks, and nothing else', () => {
