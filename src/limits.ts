@@ -92,11 +92,6 @@ export const EDITOR_MAX_DURATION = 10;
  *  steps of 10^-EDITOR_MS_DECIMALS ms. A search's gaits keep full precision (exact replay). */
 export const EDITOR_ANGLE_DECIMALS = 2;
 export const EDITOR_MS_DECIMALS = 2;
-/** Keyboard on the live view: a nudge of the selected joint, deg (Shift: the large one), and the
- *  velocity change of an arrow-key push, m/s (about what a 60-px drag gives a Luxo-sized toy). */
-export const NUDGE_DEG = 1;
-export const NUDGE_LARGE_DEG = 10;
-export const KEY_PUSH_SPEED = 0.3;
 
 /** Build mode (issue 10): a drag shorter than this (m) is a click, not a link; links at most
  *  BUILD_MAX_LINK long (m), far beyond any toy on the canvas. */

@@ -8,6 +8,13 @@
 import type { CreatureFile, GaitFile, TransitionEvent } from '../formats/types.ts';
 import { EDITOR_ANGLE_DECIMALS, EDITOR_MAX_DURATION, EDITOR_MIN_DURATION, EDITOR_MIN_DURATION_STEPS, EDITOR_MS_DECIMALS } from '../limits.ts';
 
+/** Keys (not limits, so not in src/limits.ts): a nudge of the selected joint, deg (Shift: the large
+ *  one), and the velocity change of an arrow-key push on the live view, m/s (about what a 60-px
+ *  drag gives a Luxo-sized toy). */
+export const NUDGE_DEG = 1;
+export const NUDGE_LARGE_DEG = 10;
+export const KEY_PUSH_SPEED = 0.3;
+
 export type Parsed = { ok: true; value: number; clamped: boolean } | { ok: false };
 
 /** A number typed into a field, clamped into [min, max]; empty, blank or not a number is refused. */

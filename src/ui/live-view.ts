@@ -3,8 +3,7 @@
 // pose as a ghost, and click-drag to push the creature. It only simulates what it shows. It can
 // take the focus: ←/→ push, [ and ] pick a joint, ↑/↓ nudge it in the selected state (bindKeys).
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
-import { KEY_PUSH_SPEED, NUDGE_DEG, NUDGE_LARGE_DEG } from '../limits.ts';
-import { userAngle } from './editor-input.ts';
+import { KEY_PUSH_SPEED, NUDGE_DEG, NUDGE_LARGE_DEG, userAngle } from './editor-input.ts';
 import { centreOfMass, compile, compileGait, createState, forward, integrate, updateKinematics, type Controller, type Model, type State } from '../sim/index.ts';
 import { drawScene, fitCamera, snapshot, type Camera } from './render-creature.ts';
 

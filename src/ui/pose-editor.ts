@@ -5,9 +5,9 @@
 // clamped (the field and slider then show what was applied), empty ones refused, and stored rounded
 // to what the field shows (editor-input.ts); a search's full-precision number is shown dashed, "≈".
 import type { CreatureFile, GaitFile } from '../formats/types.ts';
-import { EDITOR_ANGLE_DECIMALS, EDITOR_MIN_DURATION_STEPS, NUDGE_DEG, NUDGE_LARGE_DEG } from '../limits.ts';
+import { EDITOR_ANGLE_DECIMALS, EDITOR_MIN_DURATION_STEPS } from '../limits.ts';
 import { h } from './dom.ts';
-import { durationLimits, eventFromKey, eventKey, eventLabel, eventOptions, parseAngle, parseDurationMs, parseField, scaleDurations, setEvent, setEvents, showAngle, showMs, type Shown } from './editor-input.ts';
+import { durationLimits, NUDGE_DEG, NUDGE_LARGE_DEG, eventFromKey, eventKey, eventLabel, eventOptions, parseAngle, parseDurationMs, parseField, scaleDurations, setEvent, setEvents, showAngle, showMs, type Shown } from './editor-input.ts';
 import { drawPoseGraph } from './pose-graph.ts';
 import type { Store } from './store.ts';
 
