@@ -81,3 +81,11 @@ export const MAX_SEED = 0xffff_ffff;
 /** Points of one analysis chart and rows of its CSV (phase samples, bifurcation samples): both are
  *  built in memory, so this keeps them far below a string's maximum length. */
 export const MAX_CHART_POINTS = 1_000_000;
+/** Export (issue 11): frames of one export, numbers in its frame table (frames × (5 per link + 5
+ *  per joint)), and the frame rate. 36 000 frames is 20 min at 30 fps; 1e7 numbers keep a BVH or
+ *  JSON text near 200 MB, under a string's maximum length. A frame rate above 1/dt would repeat steps. */
+export const MAX_EXPORT_FRAMES = 36_000;
+export const MAX_EXPORT_VALUES = 10_000_000;
+export const MAX_EXPORT_FPS = 1000;
+/** Control cycles a seamless loop may span (n periods chosen so n·period is a whole number of frames). */
+export const MAX_LOOP_CYCLES = 64;

@@ -1,0 +1,129 @@
+// `windup export`: a gait's motion at an exact frame rate, for an animator's tools (issue 11):
+// BVH (Blender), keyframe CSV (the trace's columns) or JSON (the whole frame table), one span or
+// one seamless cycle, walking off or in place. Frames come from src/export (the same core the
+// app will use); the file is written whole or not at all (safe-write).
+import { MAX_DT, MAX_EXPORT_FPS, MAX_EXPORT_FRAMES, MAX_TRIAL_SECONDS, MIN_DT } from '../limits.ts';
+import { compile, compileGait } from '../sim/index.ts';
+import { framesBvh } from '../export/bvh.ts';
+import { findCycle, loopError, removeTravel, type CycleResult } from '../export/cycle.ts';
+import { ExportError, sampleFrames, type FrameSpan } from '../export/frames.ts';
+import { framesCsv, framesJson } from '../export/keyframes.ts';
+import { dtFlag, numberIn, parseFlags, positiveNumber, type FlagSpecs } from './args.ts';
+import { UserError } from './errors.ts';
+import { loadCreature, loadGait } from './simulate.ts';
+import { probeWritable, writeFileSafe } from './safe-write.ts';
+import { terminalSafe } from './terminal.ts';
+
+const FORMATS = ['bvh', 'csv', 'json'] as const;
+type Format = (typeof FORMATS)[number];
+/** Named by issue 11, not built yet: refused with a line that says so. */
+const COMING_FORMATS = ['lottie', 'svg', 'webm', 'mp4', 'gif', 'sprites', 'strobe-svg'];
+const DEFAULT_FPS = 30;
+const DEFAULT_FROM = 0;
+const DEFAULT_TO = 4; // s: the whole default trial
+const SWITCHES = ['cycle', 'in-place'] as const;
+
+export const EXPORT_USAGE = `usage: windup export --creature FILE --gait FILE --format bvh|csv|json --out FILE
+         [--fps N] [--cycle | --from S --to S] [--in-place] [--dt S]
+
+  --format F     bvh (a BVH skeleton for Blender), csv (the columns of simulate --trace, one row per
+                 frame) or json (the whole frame table, units in its header); ${COMING_FORMATS.join(', ')}: not yet
+  --fps N        frames per second, > 0 and ≤ ${MAX_EXPORT_FPS}, at most 1/dt (default ${DEFAULT_FPS})
+  --from S       first frame's time, s (default ${DEFAULT_FROM}); --to S: last frame's time at most, s (default ${DEFAULT_TO});
+                 both in [0, ${MAX_TRIAL_SECONDS}], at most ${MAX_EXPORT_FRAMES} frames
+  --cycle        one seamless loop: the steady cycle found by period detection, n cycles lasting a whole
+                 number of frames (the last frame is the first again); a gait with no period exports
+                 --from/--to instead and says so
+  --in-place     remove the root's horizontal travel, linearly over the frames (a loop on the spot)
+  --dt S         time step, s, in [${MIN_DT}, ${MAX_DT}] (default the creature's simulation.dt)
+  --out FILE     the file written (whole or not at all)
+
+Frame k is the simulated state at the step nearest from + k/fps; its t is that step's exact time
+(docs/export.md). Prints {format, out, frames, fps, from, to, dt, inPlace, cycle, loopError} as JSON.`;
+
+const FLAGS: FlagSpecs = {
+  creature: { required: true, value: 'FILE' },
+  gait: { required: true, value: 'FILE' },
+  format: { required: true, value: 'bvh|csv|json' },
+  out: { required: true, value: 'FILE' },
+  fps: { value: 'N' },
+  from: { value: 'S' },
+  to: { value: 'S' },
+  dt: { value: 'S' },
+};
+
+/** The bare switches (--cycle, --in-place) taken out of argv; the rest are --flag value pairs. */
+function takeSwitches(argv: readonly string[]): { rest: string[]; on: Set<string> } {
+  const on = new Set<string>(), rest: string[] = [];
+  for (const a of argv) {
+    const name = a.startsWith('--') ? a.slice(2).split('=')[0] : '';
+    if ((SWITCHES as readonly string[]).includes(name)) {
+      if (a.includes('=')) throw new UserError(`--${name}: takes no value (write --${name} alone)`);
+      if (on.has(name)) throw new UserError(`--${name}: given more than once`);
+      on.add(name);
+    } else rest.push(a);
+  }
+  return { rest, on };
+}
+
+function formatFlag(text: string): Format {
+  if ((FORMATS as readonly string[]).includes(text)) return text as Format;
+  if (COMING_FORMATS.includes(text)) throw new UserError(`--format: ${text} is not available yet (available: ${FORMATS.join(', ')})`);
+  throw new UserError(`--format: must be one of ${FORMATS.join(', ')} (got "${text}")`);
+}
+
+export interface ExportSummary {
+  format: Format;
+  out: string;
+  frames: number;
+  fps: number;
+  from: number;
+  to: number;
+  dt: number;
+  inPlace: boolean;
+  cycle: CycleResult | null;
+  loopError: { position: number; angleDeg: number; travel: number };
+  note?: string;
+}
+
+export function exportCommand(argv: readonly string[]): string {
+  const { rest, on } = takeSwitches(argv);
+  const f = parseFlags(rest, FLAGS);
+  const format = formatFlag(f.format);
+  const fps = f.fps !== undefined ? positiveNumber('fps', f.fps, MAX_EXPORT_FPS) : DEFAULT_FPS;
+  const from = f.from !== undefined ? numberIn('from', f.from, 0, MAX_TRIAL_SECONDS) : DEFAULT_FROM;
+  const to = f.to !== undefined ? numberIn('to', f.to, 0, MAX_TRIAL_SECONDS) : Math.max(DEFAULT_TO, from);
+  if (to < from) throw new UserError(`--to: must be ≥ --from (got --from ${from} --to ${to})`);
+  const creature = loadCreature(f.creature, '--creature');
+  const gait = loadGait(f.gait, creature, '--gait');
+  const dt = f.dt !== undefined ? dtFlag(f.dt) : creature.simulation.dt;
+  if (1 / fps < dt * (1 - 1e-12)) throw new UserError(`--fps: ${fps} fps is more than one frame per time step (dt ${dt} s); at most ${1 / dt}`);
+  probeWritable(f.out);
+
+  const model = compile(creature);
+  const ctrl = compileGait(model, gait);
+  let span: FrameSpan = { fps, from, to };
+  let cycle: CycleResult | null = null, note: string | undefined;
+  if (on.has('cycle')) {
+    cycle = findCycle(model, ctrl, fps, { dt });
+    if (cycle.found) span = { fps, from: cycle.from, to: cycle.to };
+    else {
+      note = `no seamless cycle: ${cycle.reason}; exported ${from}–${to} s instead`;
+      process.stderr.write(`${terminalSafe(`export: ${note}`)}\n`);
+    }
+  }
+  let table;
+  try {
+    table = sampleFrames(creature, model, ctrl, span, dt);
+  } catch (e) {
+    if (e instanceof ExportError) throw new UserError(e.field ? `--${e.message}` : `${f.gait}: ${e.message}`);
+    throw e;
+  }
+  if (on.has('in-place')) removeTravel(table);
+  const meta = { creature: creature.name, gait: f.gait, inPlace: on.has('in-place'), cycle };
+  const text = format === 'bvh' ? framesBvh(table) : format === 'csv' ? framesCsv(table) : framesJson(table, meta);
+  writeFileSafe(f.out, text);
+  const summary: ExportSummary = { format, out: f.out, frames: table.count, fps, from: span.from, to: span.to, dt, inPlace: on.has('in-place'), cycle, loopError: loopError(table) };
+  if (note) summary.note = note;
+  return JSON.stringify(summary);
+}
