@@ -1,0 +1,47 @@
+// One seamless cycle: for the shipped periodic gaits the loop found closes (last frame = first
+// within 1 mm and 0.5°, the issue's bound), spans whole frames and a multiple of the period; in
+// place, the root ends where it started; a chaotic gait is reported as having no cycle.
+import { describe, expect, it } from 'vitest';
+import { findCycle, loopError, removeTravel } from '../../src/export/cycle.ts';
+import { sampleFrames } from '../../src/export/frames.ts';
+import { scene } from './files.ts';
+
+const FPS = 30;
+
+describe('the seamless cycle', () => {
+  for (const [creature, gait] of [['luxo', 'luxo-hop'], ['bounder', 'bounder-bound'], ['pogo', 'pogo-hop'], ['trotter', 'trotter-walk']]) {
+    it(`${gait}: the loop's last frame is its first within 1 mm and 0.5°`, () => {
+      const s = scene(creature, gait);
+      const c = findCycle(s.model, s.ctrl, FPS);
+      if (!c.found) throw new Error(c.reason);
+      expect(c.cycles % c.period).toBe(0);
+      expect(c.to - c.from).toBeCloseTo(c.frames / FPS, 12);
+      // The loop's length as simulated is within 1 % of a frame of a whole number of frames.
+      expect(c.mismatch * FPS).toBeLessThanOrEqual(0.01);
+      const t = sampleFrames(s.creature, s.model, s.ctrl, { fps: FPS, from: c.from, to: c.to });
+      expect(t.count).toBe(c.frames + 1);
+      const e = loopError(t);
+      expect(e.position).toBeLessThanOrEqual(1e-3);
+      expect(e.angleDeg).toBeLessThanOrEqual(0.5);
+      expect(e.travel).toBeGreaterThan(0.01); // it walks off…
+      removeTravel(t);
+      const nL = t.linkNames.length, r = t.rootLink;
+      expect(Math.abs(t.originX[(t.count - 1) * nL + r] - t.originX[r])).toBeLessThan(1e-12); // …or stays on the spot
+      expect(loopError(t).position).toBeCloseTo(e.position, 9);
+      expect(t.shiftX[t.count - 1]).toBeCloseTo(e.travel, 12);
+    });
+  }
+
+  it('the loop error is a real measure: an arbitrary span of the hop does not close', () => {
+    const s = scene('luxo', 'luxo-hop');
+    const e = loopError(sampleFrames(s.creature, s.model, s.ctrl, { fps: FPS, from: 1, to: 1.3 }));
+    expect(e.position).toBeGreaterThan(1e-3);
+  });
+
+  it('a chaotic gait has no cycle, and says why', () => {
+    const s = scene('bounder', 'bounder-chaotic');
+    const c = findCycle(s.model, s.ctrl, FPS);
+    expect(c.found).toBe(false);
+    if (!c.found) expect(c.reason).toMatch(/no period found/);
+  });
+});
