@@ -3,9 +3,11 @@
 // rotation is about Z, the axis normal to the plane (counter-clockwise positive, as in the sim).
 //
 // One BVH node per link, placed at the point it turns about: the root at its link frame's origin,
-// with channels Xposition Yposition Zposition Zrotation (its world position and angle); every other
-// link as a JOINT at its joint's point with one channel, Zrotation = the joint angle (child minus
-// parent). A node's OFFSET is its joint point in the parent node's frame: parentAnchor − the
+// with channels Xposition Yposition Zposition (its world position) and Zrotation (its world angle);
+// every other link as a JOINT at its joint's point, Zrotation = the joint angle (child minus
+// parent). Every node also carries Xrotation and Yrotation, always 0, in the classic Biovision
+// order Zrotation Xrotation Yrotation: Blender's importer reads a rotation channel a node lacks
+// from the last column of the motion line, so a Z-only node would import tilted out of the plane. A node's OFFSET is its joint point in the parent node's frame: parentAnchor − the
 // parent's own childAnchor (both in the parent link's frame, which the parent node's rotation
 // turns into the world). A link with no child joints ends in an End Site at its tip, (length, 0)
 // in its link frame. Units: metres and degrees; Frame Time is 1/fps, one motion line per frame.
@@ -40,12 +42,12 @@ export function framesBvh(t: FrameTable): string {
     const pad = '  '.repeat(depth);
     order.push(link);
     if (link === t.rootLink) {
-      lines.push(`ROOT ${names[link]}`, '{', `  OFFSET 0 0 0`, `  CHANNELS 4 Xposition Yposition Zposition Zrotation`);
+      lines.push(`ROOT ${names[link]}`, '{', `  OFFSET 0 0 0`, `  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation`);
     } else {
       const j = t.linkJoint[link];
       const own = anchorIn(t.jointParent[j]);
       const [ax, ay] = t.parentAnchor[j];
-      lines.push(`${pad}JOINT ${names[link]}`, `${pad}{`, `${pad}  OFFSET ${num(ax - own[0])} ${num(ay - own[1])} 0`, `${pad}  CHANNELS 1 Zrotation`);
+      lines.push(`${pad}JOINT ${names[link]}`, `${pad}{`, `${pad}  OFFSET ${num(ax - own[0])} ${num(ay - own[1])} 0`, `${pad}  CHANNELS 3 Zrotation Xrotation Yrotation`);
     }
     const kids = childJoints[link];
     for (const j of kids) node(t.jointChild[j], depth + 1);
@@ -61,8 +63,8 @@ export function framesBvh(t: FrameTable): string {
   const nL = t.linkNames.length, nJ = t.jointNames.length;
   for (let k = 0; k < t.count; k++) {
     const r = k * nL + t.rootLink;
-    const cells = [num(t.originX[r]), num(t.originY[r]), '0', num(t.angle[r] * DEG)];
-    for (const link of order) if (link !== t.rootLink) cells.push(num(t.jointAngle[k * nJ + t.linkJoint[link]] * DEG));
+    const cells = [num(t.originX[r]), num(t.originY[r]), '0', num(t.angle[r] * DEG), '0', '0'];
+    for (const link of order) if (link !== t.rootLink) cells.push(num(t.jointAngle[k * nJ + t.linkJoint[link]] * DEG), '0', '0');
     lines.push(cells.join(' '));
   }
   return lines.join('\n') + '\n';

@@ -104,6 +104,23 @@ describe('BVH read by three.js BVHLoader', () => {
     expect(Math.hypot(p.x - t.pivotX[60 * 2 + 1], p.y - t.pivotY[60 * 2 + 1])).toBeGreaterThan(1e-2);
   });
 
+  it('the header and channels as Blender reads them: every node has all three rotations, each motion line every value', () => {
+    const s = scene('trotter', 'trotter-walk');
+    const t = sampleFrames(s.creature, s.model, s.ctrl, { fps: 24, from: 0, to: 1 });
+    const lines = framesBvh(t).trimEnd().split('\n').map((l) => l.trim());
+    const channels = lines.filter((l) => l.startsWith('CHANNELS')).map((l) => l.split(/\s+/).slice(2));
+    expect(channels).toHaveLength(t.linkNames.length);
+    // Blender's import_bvh takes a rotation channel a node lacks from the line's last column.
+    for (const c of channels) expect([...c].filter((x) => x.endsWith('rotation')).sort()).toEqual(['Xrotation', 'Yrotation', 'Zrotation']);
+    const motion = lines.indexOf('MOTION');
+    expect(lines[motion + 1]).toBe(`Frames: ${t.count}`);
+    expect(Number(lines[motion + 2].split(/\s+/)[2])).toBe(1 / 24);
+    const values = channels.reduce((n, c) => n + c.length, 0);
+    const data = lines.slice(motion + 3);
+    expect(data).toHaveLength(t.count);
+    for (const l of data) expect(l.split(' ').map(Number).filter(Number.isFinite)).toHaveLength(values);
+  });
+
   it('names become unique BVH identifiers', () => {
     expect(bvhNames(['knee, left', 'knee_ left', 'a.b', '', 'x y'])).toEqual(['knee__left', 'knee__left_2', 'a_b', 'link', 'x_y']);
   });
