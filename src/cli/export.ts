@@ -2,7 +2,7 @@
 // BVH (Blender), keyframe CSV (the trace's columns) or JSON (the whole frame table), one span or
 // one seamless cycle, walking off or in place. Frames come from src/export (the same core the
 // app will use); the file is written whole or not at all (safe-write).
-import { MAX_DT, MAX_EXPORT_FPS, MAX_EXPORT_FRAMES, MAX_TRIAL_SECONDS, MIN_DT } from '../limits.ts';
+import { MAX_DT, MAX_EXPORT_FPS, MAX_EXPORT_FRAMES, MAX_LOOP_CYCLES, MAX_TRIAL_SECONDS, MIN_DT } from '../limits.ts';
 import { compile, compileGait } from '../sim/index.ts';
 import { framesBvh } from '../export/bvh.ts';
 import { findCycle, loopError, removeTravel, type CycleResult } from '../export/cycle.ts';
@@ -106,8 +106,13 @@ export function exportCommand(argv: readonly string[]): string {
   let cycle: CycleResult | null = null, note: string | undefined;
   if (on.has('cycle')) {
     cycle = findCycle(model, ctrl, fps, { dt });
-    if (cycle.found) span = { fps, from: cycle.from, to: cycle.to };
-    else {
+    if (cycle.found) {
+      span = { fps, from: cycle.from, to: cycle.to };
+      if (cycle.closingFps !== null) {
+        note = `no whole number of frames at ${fps} fps in up to ${MAX_LOOP_CYCLES} cycles: the last frame is ${(cycle.mismatch * 1e3).toFixed(2)} ms off the loop's end (see loopError); --fps ${+cycle.closingFps.toFixed(4)} closes this loop of ${cycle.frames} frames`;
+        process.stderr.write(`${terminalSafe(`export: ${note}`)}\n`);
+      }
+    } else {
       note = `no seamless cycle: ${cycle.reason}; exported ${from}–${to} s instead`;
       process.stderr.write(`${terminalSafe(`export: ${note}`)}\n`);
     }

@@ -39,6 +39,9 @@ export type CycleResult =
     frames: number; // frame intervals in the loop (the file has frames + 1 frames)
     seconds: number; // s, the n cycles' length as simulated
     mismatch: number; // s, |frames/fps − seconds|: how far the last frame is from the cycles' end
+    /** When no n ≤ MAX_LOOP_CYCLES fits within LOOP_FRAME_SLACK: the frame rate at which this loop
+     *  is a whole number of frames (frames/seconds), else null. */
+    closingFps: number | null;
   }
   | { found: false; reason: string; cycles: number };
 
@@ -82,9 +85,9 @@ export function findCycle(model: Model, ctrl: Controller, fps: number, o: CycleO
     if (best && best.mismatch * fps <= LOOP_FRAME_SLACK) break;
   }
   if (!best) return { found: false, cycles, reason: `period ${p} found, but the steady part (from cycle ${start}) is too short for one loop at ${fps} fps` };
-  const from = times[start];
+  const from = times[start], seconds = times[start + best.n] - from;
   return { found: true, period: p, cycles: best.n, startCycle: start, from, to: from + best.frames / fps, frames: best.frames,
-    seconds: times[start + best.n] - from, mismatch: best.mismatch };
+    seconds, mismatch: best.mismatch, closingFps: best.mismatch * fps > LOOP_FRAME_SLACK ? best.frames / seconds : null };
 }
 
 /** The first section sample from which every sample equals the one p later (STEADY_* × scale). */

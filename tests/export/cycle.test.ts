@@ -32,6 +32,20 @@ describe('the seamless cycle', () => {
     });
   }
 
+  it('when no whole number of frames fits, the frame rate that closes the loop is given, and closes it', () => {
+    const s = scene('inchworm', 'inchworm-crawl'); // period 7: 7 cycles are 85.07 frames at 24 fps, no multiple fits
+    const c = findCycle(s.model, s.ctrl, 24);
+    if (!c.found) throw new Error(c.reason);
+    expect(c.closingFps).not.toBeNull();
+    const fps = +c.closingFps!.toFixed(4);
+    const d = findCycle(s.model, s.ctrl, fps);
+    if (!d.found) throw new Error(d.reason);
+    expect(d.closingFps).toBeNull();
+    const e = loopError(sampleFrames(s.creature, s.model, s.ctrl, { fps, from: d.from, to: d.to }));
+    expect(e.position).toBeLessThanOrEqual(1e-3);
+    expect(e.angleDeg).toBeLessThanOrEqual(0.5);
+  });
+
   it('the loop error is a real measure: an arbitrary span of the hop does not close', () => {
     const s = scene('luxo', 'luxo-hop');
     const e = loopError(sampleFrames(s.creature, s.model, s.ctrl, { fps: FPS, from: 1, to: 1.3 }));

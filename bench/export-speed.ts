@@ -1,0 +1,44 @@
+// Export cost (issue 11: a 4-s gait at 30 fps in under 2 s for every non-video format): CPU
+// seconds of `windup export` in this process (module loading excluded), per shipped gait and
+// format, for the default span and for --cycle --in-place. Figures only: `npm run bench -- export`
+// or `npx tsx bench/export-speed.ts`.
+import { mkdtempSync, rmSync, statSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { main } from '../src/cli/main.ts';
+
+const ROOT = fileURLToPath(new URL('..', import.meta.url));
+const GAITS = [['luxo', 'luxo-hop'], ['cheetah', 'cheetah-bound'], ['bounder', 'bounder-bound'], ['snake', 'snake-wriggle']];
+
+export async function exportSpeed(): Promise<Record<string, unknown>[]> {
+  const dir = mkdtempSync(join(tmpdir(), 'windup-export-bench-'));
+  const rows: Record<string, unknown>[] = [];
+  try {
+    for (const [c, g] of GAITS) {
+      for (const format of ['bvh', 'csv', 'json']) {
+        for (const mode of [[], ['--cycle', '--in-place']]) {
+          const out = join(dir, `${g}.${format}`);
+          const argv = ['export', '--creature', join(ROOT, `public/creatures/${c}.json`), '--gait', join(ROOT, `public/gaits/${g}.json`),
+            '--format', format, '--fps', '30', '--out', out, ...mode];
+          const lines: string[] = [];
+          const t0 = process.cpuUsage(), w0 = performance.now();
+          const code = await main(argv, { out: (l) => lines.push(l), err: (l) => lines.push(l) });
+          const cpu = process.cpuUsage(t0);
+          if (code !== 0) throw new Error(lines.join('\n'));
+          const s = JSON.parse(lines[0]);
+          rows.push({ gait: g, format, mode: mode.length ? 'cycle, in place' : '0–4 s', frames: s.frames, cpuSeconds: +((cpu.user + cpu.system) / 1e6).toFixed(3),
+            wallSeconds: +((performance.now() - w0) / 1000).toFixed(3), kB: +(statSync(out).size / 1024).toFixed(1),
+            loopError: mode.length ? { mm: +(s.loopError.position * 1e3).toFixed(4), deg: +s.loopError.angleDeg.toFixed(4) } : undefined });
+        }
+      }
+    }
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+  return rows;
+}
+
+if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
+  for (const r of await exportSpeed()) console.log(JSON.stringify(r));
+}
