@@ -121,7 +121,11 @@ export function exportCommand(argv: readonly string[]): string {
   try {
     table = sampleFrames(creature, model, ctrl, span, dt);
   } catch (e) {
-    if (e instanceof ExportError) throw new UserError(e.field ? `--${e.message}` : `${f.gait}: ${e.message}`);
+    if (e instanceof ExportError) {
+      // In a loop the span is the cycle's, not --from/--to: a loop too long for the limits names --cycle.
+      const prefix = !e.field ? `${f.gait}: ` : cycle?.found && e.field !== 'fps' ? '--cycle: ' : '--';
+      throw new UserError(prefix + e.message);
+    }
     throw e;
   }
   if (on.has('in-place')) removeTravel(table);

@@ -81,6 +81,11 @@ describe('windup export', () => {
     expectUserError(await exp('--format', 'csv', '--out', out, '--to', '1e9'), '--to:');
     expectUserError(await exp('--format', 'csv', '--out', out, '--fps', '1000', '--to', '3000'), '--to:'); // too many frames
     expectUserError(await exp('--format', 'csv', '--out', out, '--cycle=yes'), '--cycle: takes no value');
+    expectUserError(await exp('--format', 'csv', '--out', out, '--dt', '1e-12'), '--dt: must be a number in [0.000001, 0.01] (got 1e-12)');
+    for (const v of ['NaN', '0x10', '-30', '1e400']) expectUserError(await exp('--format', 'csv', '--out', out, '--fps', v), '--fps:');
+    expectUserError(await exp('--format', 'csv', '--out', out, '--to', '1e400'), '--to:');
+    // A trial over the step ceiling is refused before it runs.
+    expectUserError(await exp('--format', 'csv', '--out', out, '--fps', '1', '--to', '3600', '--dt', '0.00001'), '--to: 3600 s at dt 0.00001 s is');
     expectUserError(await exp('--format', 'csv', '--out', out, '--in-place', '--in-place'), '--in-place: given more than once');
     expectUserError(await exp('--format', 'csv'), '--out: required');
     expectUserError(await exp('--out', out), '--format: required');
