@@ -4,7 +4,7 @@ import { existsSync, mkdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
-import { expectUserError, HOP, LUXO, readCsv, renamedLuxo, ROOT, tempDir, windup } from './in-process.ts';
+import { expectUserError, HOP, LUXO, readCsv, renamedLuxo, ROOT, tempDir, variant, windup } from './in-process.ts';
 
 const dir = tempDir('export');
 const BOUNDER = join(ROOT, 'public/creatures/bounder.json');
@@ -92,6 +92,13 @@ describe('windup export', () => {
     const folder = join(dir, 'a-folder');
     mkdirSync(folder);
     expectUserError(await exp('--format', 'csv', '--out', folder), 'cannot write');
+    expect(existsSync(out)).toBe(false);
+  });
+
+  it('a trial that blows up before the last frame: exit 2 naming the gait, no file', async () => {
+    const creature = variant(LUXO, join(dir, 'luxo-fast.json'), (c) => { c.initial.rootVelocity = [100, 0]; });
+    const out = join(dir, 'blown.csv');
+    expectUserError(await windup('export', '--creature', creature, '--gait', HOP, '--format', 'csv', '--out', out), 'the trial failed before frame 1');
     expect(existsSync(out)).toBe(false);
   });
 
