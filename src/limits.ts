@@ -97,3 +97,12 @@ export const EDITOR_MS_DECIMALS = 2;
  *  BUILD_MAX_LINK long (m), far beyond any toy on the canvas. */
 export const BUILD_MIN_LINK = 0.005;
 export const BUILD_MAX_LINK = 10;
+
+/** Export (issue 11): frames of one export, numbers in its frame table (frames × (5 per link + 5
+ *  per joint)), and the frame rate. 36 000 frames is 20 min at 30 fps; 1e7 numbers keep a BVH or
+ *  JSON text near 200 MB, under a string's maximum length. A frame rate above 1/dt would repeat steps. */
+export const MAX_EXPORT_FRAMES = 36_000;
+export const MAX_EXPORT_VALUES = 10_000_000;
+export const MAX_EXPORT_FPS = 1000;
+/** Control cycles a seamless loop may span (n periods chosen so n·period is a whole number of frames). */
+export const MAX_LOOP_CYCLES = 64;
