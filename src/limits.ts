@@ -77,6 +77,11 @@ export const MAX_CLI_TRIALS = 1_000_000;
 export const MAX_CLI_RUNS = 1000;
 export const MAX_SWEEP_VALUES = 10_000;
 export const MAX_SECTION_CYCLES = 10_000;
+/** Shards of one sweep or bifurcation job (--shard I/N: N at most this; issue 12), one shard file's
+ *  bytes (it holds the creature and gait texts and its raw rows), and all shard files of one merge. */
+export const MAX_SHARDS = 10_000;
+export const MAX_SHARD_BYTES = 64 * 1024 * 1024;
+export const MAX_MERGE_BYTES = 512 * 1024 * 1024;
 export const MAX_SEED = 0xffff_ffff;
 /** Points of one analysis chart and rows of its CSV (phase samples, bifurcation samples): both are
  *  built in memory, so this keeps them far below a string's maximum length. */

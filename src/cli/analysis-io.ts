@@ -4,11 +4,28 @@ import path from 'node:path';
 import type { Files } from '../analysis/parameter-path.ts';
 import { csvTable } from '../formats/csv.ts';
 import { probeWritable, writeFilesSafe, type OutputFile } from './safe-write.ts';
-import { loadCreature, loadGait } from './simulate.ts';
+import { parseCreatureText, parseGaitText } from '../formats/index.ts';
+import { readInputText } from './read-input.ts';
+import { loadCreature, loadGait, unwrap } from './simulate.ts';
 
 export function loadFiles(creatureFile: string, gaitFile: string): Files {
   const creature = loadCreature(creatureFile, '--creature');
   return { creature, gait: loadGait(gaitFile, creature, '--gait') };
+}
+
+/** The files parsed from their text; `creatureName`, `gaitName` prefix any problem (as loadFiles does). */
+export function filesFromText(creatureText: string, gaitText: string, creatureName: string, gaitName: string): Files {
+  const creature = unwrap(creatureName, parseCreatureText(creatureText));
+  return { creature, gait: unwrap(gaitName, parseGaitText(gaitText, creature)) };
+}
+
+/** loadFiles, also returning the texts read (a shard file records them and hashes them). */
+export function loadFilesText(creatureFile: string, gaitFile: string): { files: Files; text: { creature: string; gait: string } } {
+  // Read and checked in loadFiles' order, so the first problem reported is the same.
+  const creatureText = readInputText(creatureFile, '--creature');
+  const creature = unwrap(creatureFile, parseCreatureText(creatureText));
+  const gaitText = readInputText(gaitFile, '--gait');
+  return { files: { creature, gait: unwrap(gaitFile, parseGaitText(gaitText, creature)) }, text: { creature: creatureText, gait: gaitText } };
 }
 
 /** Where a command writes when --out is not given: the folder it is run from. */

@@ -18,8 +18,10 @@ import { scatterSvg, type PointSet } from '../charts/scatter-svg.ts';
 import { compile, compileGait } from '../sim/index.ts';
 import { checkPoints, checkRangeSteps, cycleSeconds } from './analysis-limits.ts';
 import { MAX_CHART_POINTS, MAX_DT, MAX_SECTION_CYCLES, MAX_SWEEP_VALUES, MAX_TRIAL_SECONDS, MAX_TRIAL_STEPS, MIN_DT } from '../limits.ts';
-import { csvText, loadFiles, outPath, outputDir, probeOutputs, writeOutputs } from './analysis-io.ts';
-import { checkTrialSteps, dtFlag, integerIn, parseFlags, trialSecondsFlag, workersFlag } from './args.ts';
+import { csvText, loadFiles, loadFilesText, outPath, outputDir, probeOutputs, writeOutputs } from './analysis-io.ts';
+import type { Files } from '../analysis/parameter-path.ts';
+import { SHARD_USAGE, shardFileName, shardIndices, shardOf, writeShard } from './shard.ts';
+import { checkTrialSteps, dtFlag, integerIn, parseFlags, trialSecondsFlag, workersFlag, type ParsedFlags } from './args.ts';
 import { UserError } from './errors.ts';
 import { progressLine } from './progress.ts';
 
@@ -70,14 +72,15 @@ function checkPath(files: ReturnType<typeof loadFiles>, path: string): number {
 }
 
 export const SWEEP_USAGE = `usage: windup sweep --creature FILE --gait FILE --param PATH --from A --to B [--steps N] [--share J1,J2] [--duration S] [--dt S]
-         [--members M] [--workers W] [--out DIR]
+         [--members M] [--workers W] [--out DIR] [--shard I/N]
 PATH as in docs/analysis.md, e.g. joints.*.passive.kd, joints.B1.passive.kp, links.chest.mass, ground.friction, durations[0], period.
 --members M (≤ ${MAX_SWEEP_MEMBERS}, default 0): also M perturbed starts per value (joints ±0.5°, forward velocity ±0.01 m/s, seed 1);
 the chart then shows their mean with the min–max band, normalised to the nominal value's ensemble mean, and omits a value
 where more than half the members fell or failed.
 Writes sweep.csv, sweep.svg (speed, effort and work share normalised to the nominal value) in --out DIR (default: the current
 directory; both files or neither) and prints a summary. Defaults: steps 16, duration 4 s (≤ ${MAX_TRIAL_SECONDS}), the creature's dt
-(in [${MIN_DT}, ${MAX_DT}]), one worker per core (--workers 0: this thread). Limits: steps ≤ ${MAX_SWEEP_VALUES}, ${MAX_TRIAL_STEPS} steps per trial.`;
+(in [${MIN_DT}, ${MAX_DT}]), one worker per core (--workers 0: this thread). Limits: steps ≤ ${MAX_SWEEP_VALUES}, ${MAX_TRIAL_STEPS} steps per trial.
+${SHARD_USAGE} Shard 0 also runs the nominal value.`;
 
 const BAND_COLUMNS = (name: string) => ['mean', 'se', 'min', 'max'].map((k) => `${name}.${k}`);
 const bandCells = (b: Band | undefined) => (b ? [b.mean, b.se, b.min, b.max] : [null, null, null, null]);
@@ -97,26 +100,62 @@ function sweepSeries(r: SweepResult, share: string) {
   });
 }
 
-export async function sweepCommand(argv: readonly string[]): Promise<string> {
-  const f = parseFlags(argv, { ...COMMON, param: { required: true, value: 'PATH' }, from: { required: true, value: 'A' }, to: { required: true, value: 'B' },
-    steps: { value: 'N' }, share: { value: 'J1,J2' }, duration: { value: 'S' }, workers: { value: 'W' }, members: { value: 'M' } });
-  const workers = workersOf(f.workers);
-  const files = loadFiles(f.creature, f.gait);
+/** A sweep's settings: every flag that changes its results, normalised (what a shard file records). */
+export interface SweepSettings { param: string; from: number; to: number; steps: number; share: string[] | null; duration: number; dt: number | null; members: number }
+
+export const SWEEP_FLAGS = { ...COMMON, param: { required: true, value: 'PATH' }, from: { required: true, value: 'A' }, to: { required: true, value: 'B' },
+  steps: { value: 'N' }, share: { value: 'J1,J2' }, duration: { value: 'S' }, workers: { value: 'W' }, members: { value: 'M' }, shard: { value: 'I/N' } };
+
+/** The flags' settings, checked against the files; `values` are the parameter values in order. */
+export function sweepPlan(f: ParsedFlags, files: Files) {
   checkPath(files, f.param);
   const from = number('from', f.from), to = number('to', f.to);
-  const values = linspace(from, to, f.steps ? integerIn('steps', f.steps, 1, MAX_SWEEP_VALUES) : 16);
+  const steps = f.steps ? integerIn('steps', f.steps, 1, MAX_SWEEP_VALUES) : 16;
+  const values = linspace(from, to, steps);
   const shareOf = f.share ? f.share.split(',') : undefined;
   for (const j of shareOf ?? []) if (!files.creature.joints.some((x) => x.name === j)) throw new UserError(`--share: no joint named "${j}"`);
   const members = f.members ? Number(f.members) : 0;
   if (!(Number.isInteger(members) && members >= 0 && members <= MAX_SWEEP_MEMBERS)) throw new UserError(`--members: must be an integer in 0…${MAX_SWEEP_MEMBERS}`);
   const options = { duration: f.duration ? trialSecondsFlag('duration', f.duration) : 4, dt: f.dt ? dtFlag(f.dt) : undefined, shareOf, members };
   checkRangeSteps(files, () => options.duration, options.dt, withDt('--duration', f.dt), f.param, [from, to]);
-  probeOutputs(outputDir(f.out), ['sweep.csv', 'sweep.svg']);
-  const nominalValue = checkPath(files, f.param);
-  const nominal = sweepRow(files, f.param, nominalValue, options);
-  const rows = (await runValues({ kind: 'sweep', files, path: f.param, options }, values, workers, 'sweep')) as SweepRow[];
-  const r = normaliseSweep(files, f.param, nominal, rows, options);
+  const settings: SweepSettings = { param: f.param, from, to, steps, share: shareOf ?? null, duration: options.duration, dt: options.dt ?? null, members };
+  return { settings, values, options };
+}
+
+/** The flags that give `s` back through sweepPlan (a merge re-checks the settings it reads). */
+export function sweepFlags(s: SweepSettings): ParsedFlags {
+  return { param: String(s.param), from: String(s.from), to: String(s.to), steps: String(s.steps), duration: String(s.duration), members: String(s.members),
+    ...(s.share === null ? {} : { share: [...s.share].join(',') }), ...(s.dt === null ? {} : { dt: String(s.dt) }) };
+}
+
+export const SWEEP_OUTPUTS = ['sweep.csv', 'sweep.svg'];
+
+export async function sweepCommand(argv: readonly string[]): Promise<string> {
+  const f = parseFlags(argv, SWEEP_FLAGS);
+  const shard = shardOf(f.shard);
+  const workers = workersOf(f.workers);
+  const { files, text } = loadFilesText(f.creature, f.gait);
+  const plan = sweepPlan(f, files);
   const dir = outputDir(f.out);
+  if (shard) {
+    probeOutputs(dir, [shardFileName(shard)]);
+    const indices = shardIndices(plan.values.length, shard);
+    const nominal = shard.index === 0 ? sweepRow(files, f.param, checkPath(files, f.param), plan.options) : null;
+    const rows = await runValues({ kind: 'sweep', files, path: f.param, options: plan.options }, indices.map((k) => plan.values[k]), workers, 'sweep');
+    return writeShard(dir, { command: 'sweep', settings: plan.settings, shard, text, indices, nominal, rows });
+  }
+  probeOutputs(dir, SWEEP_OUTPUTS);
+  const nominal = sweepRow(files, f.param, checkPath(files, f.param), plan.options);
+  const rows = (await runValues({ kind: 'sweep', files, path: f.param, options: plan.options }, plan.values, workers, 'sweep')) as SweepRow[];
+  return writeSweep(files, plan, nominal, rows, dir);
+}
+
+/** sweep.csv, sweep.svg and the summary from the raw rows (one run's or a merge's). */
+export function writeSweep(files: Files, plan: ReturnType<typeof sweepPlan>, nominal: SweepRow, rows: SweepRow[], dir: string): string {
+  const { values, options } = plan;
+  const param = plan.settings.param, members = options.members;
+  const r = normaliseSweep(files, param, nominal, rows, options);
+  const f = { param };
   const joints = files.creature.joints.map((j) => j.name);
   const bands = ['speed', 'effort', 'share', 'speedN', 'effortN', 'shareN'] as const;
   const ensembleHead = members > 0 ? ['members', 'up', 'fell', 'failed', ...bands.flatMap(BAND_COLUMNS)] : [];
@@ -211,15 +250,19 @@ export function periodCommand(argv: readonly string[]): string {
 }
 
 export const BIFURCATION_USAGE = `usage: windup bifurcation --creature FILE --gait FILE --param PATH --from A --to B [--steps N] [--cycles N] [--transient N] [--var VAR] [--dt S] [--workers W] [--out DIR]
+         [--shard I/N]
 PATH: a gait parameter such as durations[1] (one transition time) or period (all durations scaled). Writes bifurcation.csv and bifurcation.svg
 (the Poincaré samples of VAR, default root.y, against the parameter, coloured by the detected period) in --out DIR (default: the current
-directory). Defaults: steps 100 (≤ ${MAX_SWEEP_VALUES}), cycles 150, transient 100, one worker per core (--workers 0: this thread).`;
+directory). Defaults: steps 100 (≤ ${MAX_SWEEP_VALUES}), cycles 150, transient 100, one worker per core (--workers 0: this thread).
+${SHARD_USAGE}`;
 
-export async function bifurcationCommand(argv: readonly string[]): Promise<string> {
-  const f = parseFlags(argv, { ...COMMON, param: { required: true, value: 'PATH' }, from: { required: true, value: 'A' }, to: { required: true, value: 'B' },
-    steps: { value: 'N' }, cycles: { value: 'N' }, transient: { value: 'N' }, var: { value: 'VAR' }, workers: { value: 'W' } });
-  const workers = workersOf(f.workers);
-  const files = loadFiles(f.creature, f.gait);
+/** A bifurcation diagram's settings: every flag that changes its results, normalised. */
+export interface BifurcationSettings { param: string; from: number; to: number; steps: number; cycles: number; transient: number; variable: string; dt: number | null }
+
+export const BIFURCATION_FLAGS = { ...COMMON, param: { required: true, value: 'PATH' }, from: { required: true, value: 'A' }, to: { required: true, value: 'B' },
+  steps: { value: 'N' }, cycles: { value: 'N' }, transient: { value: 'N' }, var: { value: 'VAR' }, workers: { value: 'W' }, shard: { value: 'I/N' } };
+
+export function bifurcationPlan(f: ParsedFlags, files: Files) {
   checkPath(files, f.param);
   const v = f.var ?? 'root.y';
   checkVariable(files, v, 'var');
@@ -227,14 +270,46 @@ export async function bifurcationCommand(argv: readonly string[]): Promise<strin
   const transient = f.transient ? integerIn('transient', f.transient, 1, MAX_SECTION_CYCLES) : 100;
   if (transient >= cycles) throw new UserError('--transient: must be fewer than --cycles');
   const from = number('from', f.from), to = number('to', f.to);
-  const values = linspace(from, to, f.steps ? integerIn('steps', f.steps, 1, MAX_SWEEP_VALUES) : 100);
+  const steps = f.steps ? integerIn('steps', f.steps, 1, MAX_SWEEP_VALUES) : 100;
+  const values = linspace(from, to, steps);
   const options = { cycles, transient, variable: v, dt: f.dt ? dtFlag(f.dt) : undefined };
   checkRangeSteps(files, (x) => cycles * cycleSeconds(x), options.dt, withDt('--cycles', f.dt), f.param, [from, to]);
   checkPoints(values.length * (cycles - transient + 1), '--steps, --cycles and --transient');
-  probeOutputs(outputDir(f.out), ['bifurcation.csv', 'bifurcation.svg']);
-  const cols = ((await runValues({ kind: 'bifurcation', files, path: f.param, options }, values, workers, 'bifurcation')) as BifurcationColumn[])
-    .map((c) => (c.status === 'ok' && c.samples.some((x) => !Number.isFinite(x)) ? { ...c, status: 'failed' as const, period: null, reason: BLEW_UP } : c));
+  const settings: BifurcationSettings = { param: f.param, from, to, steps, cycles, transient, variable: v, dt: options.dt ?? null };
+  return { settings, values, options };
+}
+
+export function bifurcationFlags(s: BifurcationSettings): ParsedFlags {
+  return { param: String(s.param), from: String(s.from), to: String(s.to), steps: String(s.steps), cycles: String(s.cycles), transient: String(s.transient),
+    var: String(s.variable), ...(s.dt === null ? {} : { dt: String(s.dt) }) };
+}
+
+export const BIFURCATION_OUTPUTS = ['bifurcation.csv', 'bifurcation.svg'];
+
+export async function bifurcationCommand(argv: readonly string[]): Promise<string> {
+  const f = parseFlags(argv, BIFURCATION_FLAGS);
+  const shard = shardOf(f.shard);
+  const workers = workersOf(f.workers);
+  const { files, text } = loadFilesText(f.creature, f.gait);
+  const plan = bifurcationPlan(f, files);
   const dir = outputDir(f.out);
+  const job: AnalysisJob = { kind: 'bifurcation', files, path: f.param, options: plan.options };
+  if (shard) {
+    probeOutputs(dir, [shardFileName(shard)]);
+    const indices = shardIndices(plan.values.length, shard);
+    const rows = await runValues(job, indices.map((k) => plan.values[k]), workers, 'bifurcation');
+    return writeShard(dir, { command: 'bifurcation', settings: plan.settings, shard, text, indices, nominal: null, rows });
+  }
+  probeOutputs(dir, BIFURCATION_OUTPUTS);
+  const raw = (await runValues(job, plan.values, workers, 'bifurcation')) as BifurcationColumn[];
+  return writeBifurcation(files, plan, raw, dir);
+}
+
+/** bifurcation.csv, bifurcation.svg and the summary from the raw columns (one run's or a merge's). */
+export function writeBifurcation(files: Files, plan: ReturnType<typeof bifurcationPlan>, raw: BifurcationColumn[], dir: string): string {
+  const { transient, cycles } = plan.options, v = plan.options.variable;
+  const f = { param: plan.settings.param };
+  const cols = raw.map((c) => (c.status === 'ok' && c.samples.some((x) => !Number.isFinite(x)) ? { ...c, status: 'failed' as const, period: null, reason: BLEW_UP } : c));
   const csv = csvText(['value', 'status', 'period', 'cycle', v],
     cols.flatMap((c) => (c.samples.length ? c.samples.map((s, k) => [c.value, c.status, c.period, transient + k, s]) : [[c.value, c.status, c.period, null, null]])));
   const groups = new Map<string, { x: number[]; y: number[] }>();

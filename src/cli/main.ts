@@ -9,6 +9,7 @@ import { SYNTH_USAGE, synthCommand } from './synth.ts';
 import { EXPERIMENT_USAGE, experimentCommand } from './experiment.ts';
 import { TRUST_USAGE, trustCommand } from './trust.ts';
 import { EXPORT_USAGE, exportCommand } from './export.ts';
+import { MERGE_USAGE, mergeCommand } from './merge.ts';
 import { BIFURCATION_USAGE, PERIOD_USAGE, PHASE_USAGE, SWEEP_USAGE, bifurcationCommand, periodCommand, phaseCommand, sweepCommand } from './analysis.ts';
 
 export const USAGE = `usage: windup <command> [--flag value …]    (npm run windup -- <command> …)
@@ -24,6 +25,7 @@ commands:
   phase --creature FILE --gait FILE [--x VAR] [--y VAR] …                        a phase diagram (Fig. 13)
   period --creature FILE --gait FILE [--cycles N] [--var VAR] …                  period and Lyapunov exponent
   bifurcation --creature FILE --gait FILE --param PATH --from A --to B …         a bifurcation diagram (§5)
+  merge DIR… --out DIR [--list-missing]      put the shards of a sweep or bifurcation --shard I/N together (docs/cluster.md)
   trust --creature FILE --gait FILE [--dt S] [--members M] …                     the gait's trust verdict: robust, knife-edge, chaotic or fell
   export --creature FILE --gait FILE --format bvh|csv|json --out FILE [--fps N] [--cycle | --from S --to S] [--in-place]
            the motion at an exact frame rate, one span or one seamless loop (docs/export.md)
@@ -42,6 +44,7 @@ const COMMANDS: Record<string, { usage: string; run: (argv: readonly string[]) =
   bifurcation: { usage: BIFURCATION_USAGE, run: bifurcationCommand },
   trust: { usage: TRUST_USAGE, run: trustCommand },
   export: { usage: EXPORT_USAGE, run: exportCommand },
+  merge: { usage: MERGE_USAGE, run: mergeCommand },
 };
 const COMING = new Set<string>();
 
@@ -65,7 +68,7 @@ export async function main(argv: readonly string[], io: Io): Promise<number> {
     const cmd = Object.hasOwn(COMMANDS, command) ? COMMANDS[command] : undefined;
     if (!cmd) {
       if (COMING.has(command)) throw new UserError(`${command}: not implemented yet (coming; available: simulate, synth, experiment)`);
-      throw new UserError(`unknown command "${command}" (available: simulate, synth, experiment, sweep, phase, period, bifurcation, trust, export; see windup --help)`);
+      throw new UserError(`unknown command "${command}" (available: simulate, synth, experiment, sweep, phase, period, bifurcation, trust, export, merge; see windup --help)`);
     }
     if (wantsHelp(rest)) {
       io.out(terminalSafeLines(cmd.usage));

@@ -132,7 +132,7 @@ function readText(file: string, flag: string): string {
 
 /** One line per problem, each naming the file: `luxo.json: joints[1].actuator.kp: must be ≥ 0`.
  *  The loaders list at most MAX_PROBLEMS_SHOWN, most telling first, then `… and K more problems`. */
-function unwrap<T>(file: string, r: Result<T>): T {
+export function unwrap<T>(file: string, r: Result<T>): T {
   if (r.ok) return r.value;
   const [first = 'invalid', ...rest] = r.errors;
   throw new UserError(`${file}: ${first}`, rest.map((e) => `${file}: ${e}`));
