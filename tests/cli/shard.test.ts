@@ -1,6 +1,6 @@
 // Issue 12: `sweep|bifurcation --shard I/N` then `windup merge` gives byte for byte what one
 // unsharded run writes and prints; a missing, doubled or foreign shard is refused naming it.
-import { readFileSync, readdirSync, rmSync } from 'node:fs';
+import { readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { afterEach, describe, expect, it } from 'vitest';
 import { expectUserError, HOP, LUXO, tempDir, windup } from './in-process.ts';
@@ -34,9 +34,11 @@ async function shards(argv: string[], root: string, n: number, order: number[]):
 }
 
 describe('sharded sweep and bifurcation, merged', () => {
-  for (const [name, argv, outputs] of [['sweep', SWEEP, ['sweep.csv', 'sweep.svg']], ['bifurcation', BIF, ['bifurcation.csv', 'bifurcation.svg']]] as const) {
+  const ENSEMBLE = [...SWEEP, '--members', '2'];
+  for (const [name, argv, outputs] of [['sweep', SWEEP, ['sweep.csv', 'sweep.svg']], ['sweep --members 2', ENSEMBLE, ['sweep.csv', 'sweep.svg']],
+    ['bifurcation', BIF, ['bifurcation.csv', 'bifurcation.svg']]] as const) {
     it(`${name}: 1, 2 and 3 shards run in any order merge to the single run's files and summary`, async () => {
-      const root = tempDir(`shard-${name}`);
+      const root = tempDir(`shard-${name.split(' ')[0]}`);
       const out = join(root, 'result');
       const want = await single([...argv], out, [...outputs]);
       for (const [n, order] of [[1, [0]], [2, [1, 0]], [3, [2, 0, 1]]] as const) {
@@ -81,6 +83,16 @@ describe('merge refuses what is not one whole job', () => {
     const b = await shards(other, join(root, 'b'), 2, [1]);
     expectUserError(await windup('merge', ...a, ...b, '--out', join(root, 'out')), 'is not of the same job');
   }, 60_000);
+
+  it('merge needs --out and knows its flags; a tampered shard 0 is refused', async () => {
+    const root = tempDir('shard-args');
+    const [dir] = await shards(SWEEP, root, 1, [0]);
+    expectUserError(await windup('merge', dir), '--out: required');
+    expectUserError(await windup('merge', dir, '--out', join(root, 'o'), '--shards', '2'), '--shards: unknown flag');
+    const file = join(dir, 'shard-0-of-1.json');
+    writeFileSync(file, readFileSync(file, 'utf8').replace('"steps":5', '"steps":6'));
+    expectUserError(await windup('merge', dir, '--out', join(root, 'o')), 'inputsHash does not match');
+  });
 
   it('bad --shard values are refused naming the flag', async () => {
     for (const bad of ['2/2', '1/0', 'a/3', '3', '1/10001']) expectUserError(await windup(...SWEEP, '--shard', bad), '--shard: must be I/N');
