@@ -115,7 +115,15 @@ export function mergeCommand(argv: readonly string[]): string {
   if (missing.length === 1) throw new UserError(`merge: shard ${missing[0]} of ${n} is missing`);
   if (missing.length > 1) throw new UserError(`merge: shards ${listed(missing)} of ${n} are missing`);
   if (ref.s.version !== APP_VERSION) throw new UserError(`merge: the shards were made by Windup ${ref.s.version}; this is ${APP_VERSION} (run them again)`);
-  return writeMerged([...byIndex.values()].sort((a, b) => a.s.shard - b.s.shard), outputDir(args.out));
+  const ordered = [...byIndex.values()].sort((a, b) => a.s.shard - b.s.shard);
+  try {
+    return writeMerged(ordered, outputDir(args.out));
+  } catch (err) {
+    // The hash covers the inputs and settings, not the computed rows: a row edited by hand (or a
+    // file damaged in transit) must end as one line naming the problem, not a stack trace.
+    if (err instanceof UserError) throw err;
+    throw new UserError(`merge: the shards' rows or columns are damaged (${err instanceof Error ? err.message : String(err)}); run the shards again`);
+  }
 }
 
 function writeMerged(shards: { file: string; s: ShardFile }[], dir: string): string {

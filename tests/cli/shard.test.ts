@@ -94,6 +94,19 @@ describe('merge refuses what is not one whole job', () => {
     expectUserError(await windup('merge', dir, '--out', join(root, 'o')), 'inputsHash does not match');
   });
 
+  it('a shard whose rows were damaged ends as one line, exit 2 (the hash covers inputs, not rows)', async () => {
+    const root = tempDir('shard-rows');
+    const dirs = await shards(SWEEP, root, 2, [0, 1]);
+    const file = join(dirs[1], 'shard-1-of-2.json');
+    const json = JSON.parse(readFileSync(file, 'utf8'));
+    const key = Object.keys(json).find((k) => Array.isArray(json[k]) && json[k].length > 0 && typeof json[k][0] === 'object' && k !== 'indices')!;
+    json[key] = json[key].map(() => null);
+    writeFileSync(file, JSON.stringify(json));
+    const r = await windup('merge', ...dirs, '--out', join(root, 'o'));
+    expect(r.code, r.err.join('\n')).toBe(2);
+    expect(r.err[0]).toMatch(/^merge: .*damaged/);
+  });
+
   it('bad --shard values are refused naming the flag', async () => {
     for (const bad of ['2/2', '1/0', 'a/3', '3', '1/10001']) expectUserError(await windup(...SWEEP, '--shard', bad), '--shard: must be I/N');
   });
