@@ -197,8 +197,11 @@ export function initAnalysisPanel(root: HTMLElement, ctx: AppContext): void {
     const nominal = getParam(f, path);
     if (!nominal.ok) { ctx.errors.show('sweep', nominal.errors); return; }
     ctx.errors.clear('sweep');
-    const values = linspace(Number(sp.from.input.value), Number(sp.to.input.value), Math.max(1, Math.round(Number(sp.steps.input.value))));
-    const members = Math.max(0, Math.min(MAX_SWEEP_MEMBERS, Math.round(Number(sp.members.input.value) || 0)));
+    // Counts are whole and within their range; the field then shows what runs, and the status says so.
+    const notes: string[] = [];
+    const steps = wholeIn(sp.steps.input, 'Steps', 1, 1000, 16, notes);
+    const members = wholeIn(sp.members.input, 'Starts M', 0, MAX_SWEEP_MEMBERS, 0, notes);
+    const values = linspace(Number(sp.from.input.value), Number(sp.to.input.value), steps);
     const options: SweepOptions = { duration: Number(sp.duration.input.value) || 4, ...(members > 0 ? { members } : {}) };
     const run: SweepRun = { path, values, options, result: null, done: false };
     hook.sweep = run;
@@ -208,7 +211,7 @@ export function initAnalysisPanel(root: HTMLElement, ctx: AppContext): void {
     sweepRun.disabled = true;
     sweepCancel.disabled = false;
     sweepBar.value = 0;
-    sweepStatus.value = `0 / ${values.length + 1} trials…`;
+    sweepStatus.value = `${notes.map((n) => `${n} · `).join('')}0 / ${values.length + 1} trials…`;
     const t0 = performance.now();
     const total = values.length + 1;
     // One batch per value (the nominal row first), so that rows are kept and drawn as they arrive
@@ -240,7 +243,7 @@ export function initAnalysisPanel(root: HTMLElement, ctx: AppContext): void {
       run.result = normaliseSweep(f, path, nom, all, options);
       run.done = true;
       const falls = all.filter((x) => x.status !== 'ok').length;
-      sweepStatus.value = `done: ${values.length} values in ${((performance.now() - t0) / 1000).toFixed(1)} s · nominal ${fmt(nominal.value)}: `
+      sweepStatus.value = `${notes.map((n) => `${n} · `).join('')}done: ${values.length} values in ${((performance.now() - t0) / 1000).toFixed(1)} s · nominal ${fmt(nominal.value)}: `
         + (nom.status === 'ok' ? `${nom.speed.toFixed(3)} m/s, work share ${pct(nom.share)}` : `the nominal trial ${nom.status}`)
         + (falls ? ` · ${falls} fell or failed` : '');
       drawSweep(run);
@@ -482,4 +485,17 @@ export function initAnalysisPanel(root: HTMLElement, ctx: AppContext): void {
   document.querySelector('.tabs')!.addEventListener('click', onShow);
   new MutationObserver(onShow).observe(root, { attributes: true, attributeFilter: ['hidden'] });
   onShow(); // the autosave may have reopened this panel before it was built
+}
+
+/** A whole number from a field, clamped into [min, max] (empty: `fallback`); the field is set to the
+ *  value used, and a note is added when that differs from what was typed. */
+function wholeIn(input: HTMLInputElement, label: string, min: number, max: number, fallback: number, notes: string[]): number {
+  const typed = input.value.trim();
+  const x = typed === '' ? fallback : Number(typed);
+  const v = Number.isFinite(x) ? Math.max(min, Math.min(max, Math.round(x))) : fallback;
+  if (String(v) !== typed) {
+    notes.push(`${label} ${typed === '' ? 'empty' : typed} → ${v} (a whole number in ${min}–${max})`);
+    input.value = String(v);
+  }
+  return v;
 }

@@ -211,6 +211,13 @@ describe('analysis tab', () => {
       expect(lines.length).toBe(4);
       await page.getByTestId('chart-sweep').scrollIntoViewIfNeeded();
       await page.screenshot({ path: SCREENSHOTS + 'app-analysis-sweep-ensemble.png' });
+      // A count out of range runs clamped, and the field and the status say what ran.
+      await page.locator('#sweep-members').fill('-3');
+      await page.getByTestId('sweep-run').click();
+      await page.waitForFunction(() => (document.querySelector('[data-testid="sweep-status"]')!.textContent ?? '').includes('done'));
+      expect(await page.getByTestId('sweep-status').textContent()).toMatch(/^Starts M -3 → 0 \(a whole number in 0–64\) · done/);
+      expect(await page.locator('#sweep-members').inputValue()).toBe('0');
+      expect((await hook(page, 'sweep'))!.result!.nominal.ensemble).toBeUndefined();
       expect(app.problems).toEqual([]);
     } finally {
       await app.close();
