@@ -4,20 +4,19 @@
 // app will use); the file is written whole or not at all (safe-write).
 import { MAX_DT, MAX_EXPORT_FPS, MAX_EXPORT_FRAMES, MAX_LOOP_CYCLES, MAX_TRIAL_SECONDS, MIN_DT } from '../limits.ts';
 import { compile, compileGait } from '../sim/index.ts';
-import { framesBvh } from '../export/bvh.ts';
 import { findCycle, loopError, removeTravel, type CycleResult } from '../export/cycle.ts';
 import { ExportError, sampleFrames, type FrameSpan } from '../export/frames.ts';
-import { framesCsv, framesJson } from '../export/keyframes.ts';
+import { BROWSER_ONLY_FORMATS, DEFAULT_DRAW, EXPORT_FORMATS } from '../export/registry.ts';
 import { dtFlag, numberIn, parseFlags, positiveNumber, type FlagSpecs } from './args.ts';
 import { UserError } from './errors.ts';
 import { loadCreature, loadGait } from './simulate.ts';
 import { probeWritable, writeFileSafe } from './safe-write.ts';
 import { terminalSafe } from './terminal.ts';
 
-const FORMATS = ['bvh', 'csv', 'json'] as const;
-type Format = (typeof FORMATS)[number];
+const FORMATS = [...EXPORT_FORMATS.keys()];
+type Format = string;
 /** Named by issue 11, not built yet: refused with a line that says so. */
-const COMING_FORMATS = ['lottie', 'svg', 'webm', 'mp4', 'gif', 'sprites', 'strobe-svg'];
+const COMING_FORMATS = ['lottie', 'svg', 'gif', 'sprites', 'strobe-svg'].filter((f) => !EXPORT_FORMATS.has(f));
 const DEFAULT_FPS = 30;
 const DEFAULT_FROM = 0;
 const DEFAULT_TO = 4; // s: the whole default trial
@@ -69,6 +68,7 @@ function takeSwitches(argv: readonly string[]): { rest: string[]; on: Set<string
 function formatFlag(text: string): Format {
   if ((FORMATS as readonly string[]).includes(text)) return text as Format;
   if (COMING_FORMATS.includes(text)) throw new UserError(`--format: ${text} is not available yet (available: ${FORMATS.join(', ')})`);
+  if ((BROWSER_ONLY_FORMATS as readonly string[]).includes(text)) throw new UserError(`--format: ${text} is video, encoded by the browser's WebCodecs: use the app's Export panel (available here: ${FORMATS.join(', ')})`);
   throw new UserError(`--format: must be one of ${FORMATS.join(', ')} (got "${text}")`);
 }
 
@@ -130,7 +130,7 @@ export function exportCommand(argv: readonly string[]): string {
   }
   if (on.has('in-place')) removeTravel(table);
   const meta = { creature: creature.name, gait: f.gait, inPlace: on.has('in-place'), cycle };
-  const text = format === 'bvh' ? framesBvh(table) : format === 'csv' ? framesCsv(table) : framesJson(table, meta);
+  const text = EXPORT_FORMATS.get(format)!.encode({ creature, table, meta, draw: DEFAULT_DRAW });
   writeFileSafe(f.out, text);
   const summary: ExportSummary = { format, out: f.out, frames: table.count, fps, from: span.from, to: span.to, dt, inPlace: on.has('in-place'), cycle, loopError: loopError(table) };
   if (note) summary.note = note;

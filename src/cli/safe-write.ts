@@ -13,7 +13,7 @@ export type SafeFs = Pick<typeof nodeFs, 'openSync' | 'writeSync' | 'fsyncSync' 
 
 export interface OutputFile {
   path: string;
-  data: string;
+  data: string | Uint8Array;
 }
 
 let counter = 0;
@@ -68,7 +68,7 @@ function writeAll(fs: SafeFs, fd: number, data: string | Uint8Array): void {
 }
 
 /** Writes `data` to a temporary file, flushed to disk and closed; returns its path. */
-function writeTemp(fs: SafeFs, target: string, data: string): string {
+function writeTemp(fs: SafeFs, target: string, data: string | Uint8Array): string {
   checkReplaceable(fs, target);
   const { temp, fd } = openTemp(fs, target);
   try {
@@ -89,7 +89,7 @@ function writeTemp(fs: SafeFs, target: string, data: string): string {
 }
 
 /** One file, atomically: the old content or the new, never a mix or an empty file. */
-export function writeFileSafe(target: string, data: string, fs: SafeFs = nodeFs): void {
+export function writeFileSafe(target: string, data: string | Uint8Array, fs: SafeFs = nodeFs): void {
   writeFilesSafe([{ path: target, data }], fs);
 }
 

@@ -69,8 +69,11 @@ describe('windup export', () => {
 
   it('bad settings exit 2 naming the flag', async () => {
     const out = join(dir, 'bad.csv');
-    for (const f of ['lottie', 'svg', 'webm', 'mp4', 'gif', 'sprites', 'strobe-svg']) {
+    for (const f of ['lottie', 'svg', 'gif', 'sprites', 'strobe-svg']) {
       expectUserError(await exp('--format', f, '--out', out), `--format: ${f} is not available yet`);
+    }
+    for (const f of ['webm', 'mp4']) {
+      expectUserError(await exp('--format', f, '--out', out), `--format: ${f} is video, encoded by the browser's WebCodecs: use the app's Export panel`);
     }
     expectUserError(await exp('--format', 'obj', '--out', out), '--format: must be one of bvh, csv, json');
     expectUserError(await exp('--format', 'csv', '--out', out, '--fps', '0'), '--fps:');
