@@ -39,7 +39,7 @@ export function gaitStandardErrors(ms = [4, 8, 16, 32]) {
     for (const m of ms) {
       const v = scores.slice(0, m), mean = v.reduce((a, b) => a + b, 0) / m;
       const se = Math.sqrt(v.reduce((a, b) => a + (b - mean) ** 2, 0) / (m - 1) / m);
-      byM[m] = { mean: +mean.toFixed(4), se: +se.toFixed(4), sePercent: +((100 * se) / Math.abs(mean)).toFixed(2) };
+      byM[m] = { mean: +mean.toFixed(4), se: +se.toPrecision(2), sePercent: +((100 * se) / Math.abs(mean)).toFixed(3) };
     }
     rows.push({ gait: file, single: +single.toFixed(4), byM });
   }

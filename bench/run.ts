@@ -18,5 +18,7 @@ if (which === 'all' || which === 'ensemble' || which === 'ensemble-quick') {
     ...(quick ? {} : { fig6AtDt1e4: await fig6Ensemble(1) }),
   };
 }
+// Only the standard-error table (docs/synthesis.md "Choosing M"), without the search benchmarks.
+if (which === 'ensemble-se') out.ensemble = { standardErrorOfShippedGaits: gaitStandardErrors() };
 if (which === 'all' || which === 'export') out.exportSpeed = await exportSpeed();
 console.log(JSON.stringify(out, null, 2));
