@@ -4,7 +4,7 @@ import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { openApp, SCREENSHOTS, score, scoreChangedFrom } from './helpers.ts';
 import { useServedApp } from './served-app.ts';
-import { scoreGait } from '../../src/ui/trial-score.ts';
+import { scoreGait } from '../../src/ui/score/trial-score.ts';
 
 const env = useServedApp();
 

@@ -7,8 +7,8 @@
 import fc from 'fast-check';
 import { afterAll, describe, expect, it } from 'vitest';
 import type { CreatureFile, GaitFile } from '../../src/formats/types.ts';
-import { LEGACY_KEY, saveSession, sessionKey } from '../../src/ui/autosave.ts';
-import { SessionManager } from '../../src/ui/session-manager.ts';
+import { LEGACY_KEY, saveSession, sessionKey } from '../../src/ui/sessions/autosave.ts';
+import { SessionManager } from '../../src/ui/sessions/session-manager.ts';
 import { MemoryStorage } from '../ui/memory-storage.ts';
 import { checkFileLimits, checkResult, checkTrial, classify, Figures, type Violation } from './checks.ts';
 import { shippedPairs } from './corpus.ts';

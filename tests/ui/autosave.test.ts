@@ -6,7 +6,7 @@ import { MAX_SAVED_SESSIONS, MAX_SESSION_BYTES } from '../../src/limits.ts';
 import {
   discardSession, LEGACY_KEY, listSessions, migrateLegacy, parseEntry, pruneSessions, rawEntry, readEntry, saveSession,
   SESSION_PREFIX, sessionKey, type StorageLike,
-} from '../../src/ui/autosave.ts';
+} from '../../src/ui/sessions/autosave.ts';
 import { MemoryStorage } from './memory-storage.ts';
 
 const read = (path: string) => JSON.parse(readFileSync(new URL(`../../public/${path}`, import.meta.url), 'utf8'));

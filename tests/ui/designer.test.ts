@@ -8,7 +8,7 @@ import {
   addChild, copyLimb, deleteContact, deleteLink, linkPoses, moveEnd, newCreature, putContact, setJoint, setLink, setWorld, toWorld, type Edit,
 } from '../../src/ui/build/designer.ts';
 import { standTest } from '../../src/ui/build/stand-test.ts';
-import { fitGait } from '../../src/ui/fit-gait.ts';
+import { fitGait } from '../../src/ui/files/fit-gait.ts';
 
 const ok = (e: Edit): CreatureFile => {
   if (!e.ok) throw new Error(e.error);

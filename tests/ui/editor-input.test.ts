@@ -2,11 +2,11 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { decodeShare, encodeShare } from '../../src/formats/share-link.ts';
 import type { CreatureFile, GaitFile } from '../../src/formats/types.ts';
-import { memoryStorage, readEntry, saveSession, sessionKey } from '../../src/ui/autosave.ts';
-import { durationLimits, eventFromKey, eventKey, eventOptions, parseAngle, parseDurationMs, parseField, roundTo, scaleDurations, setEvent, showAngle, showMs, userAngle, userSeconds } from '../../src/ui/editor-input.ts';
+import { memoryStorage, readEntry, saveSession, sessionKey } from '../../src/ui/sessions/autosave.ts';
+import { durationLimits, eventFromKey, eventKey, eventOptions, parseAngle, parseDurationMs, parseField, roundTo, scaleDurations, setEvent, showAngle, showMs, userAngle, userSeconds } from '../../src/ui/editor/editor-input.ts';
 import { EDITOR_MAX_DURATION, EDITOR_MIN_DURATION_STEPS, MAX_DT, MAX_DURATION, MIN_DT, MIN_DURATION } from '../../src/limits.ts';
 import { parseGait } from '../../src/formats/gait-file.ts';
-import { scoreGait } from '../../src/ui/trial-score.ts';
+import { scoreGait } from '../../src/ui/score/trial-score.ts';
 
 const read = (path: string) => JSON.parse(readFileSync(`public/${path}`, 'utf8'));
 const LUXO: CreatureFile = read('creatures/luxo.json');

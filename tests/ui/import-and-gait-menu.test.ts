@@ -3,8 +3,8 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import type { CreatureFile, GaitFile } from '../../src/formats/types.ts';
-import { gaitContent } from '../../src/ui/gait-menu.ts';
-import { docFromText, fileTooLarge, textTooLarge } from '../../src/ui/import-file.ts';
+import { gaitContent } from '../../src/ui/app/gait-menu.ts';
+import { docFromText, fileTooLarge, textTooLarge } from '../../src/ui/files/import-file.ts';
 import { MAX_FILE_BYTES } from '../../src/limits.ts';
 
 const creature = JSON.parse(readFileSync('public/creatures/luxo.json', 'utf8')) as CreatureFile;

@@ -1,6 +1,6 @@
 // An in-memory Storage for the autosave tests; `quota` (characters, over all values) makes setItem
 // throw as a browser does when storage is full.
-import type { StorageLike } from '../../src/ui/autosave.ts';
+import type { StorageLike } from '../../src/ui/sessions/autosave.ts';
 
 export class MemoryStorage implements StorageLike {
   readonly map = new Map<string, string>();

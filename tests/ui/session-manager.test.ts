@@ -2,9 +2,9 @@ import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import type { SharedState } from '../../src/formats/share-link.ts';
 import type { CreatureFile, GaitFile } from '../../src/formats/types.ts';
-import { LEGACY_KEY, rawEntry, saveSession, sessionKey } from '../../src/ui/autosave.ts';
-import { SessionManager, TAB_SESSION_KEY, type TabStorage } from '../../src/ui/session-manager.ts';
-import type { PeerMessage, Transport } from '../../src/ui/tab-peers.ts';
+import { LEGACY_KEY, rawEntry, saveSession, sessionKey } from '../../src/ui/sessions/autosave.ts';
+import { SessionManager, TAB_SESSION_KEY, type TabStorage } from '../../src/ui/sessions/session-manager.ts';
+import type { PeerMessage, Transport } from '../../src/ui/sessions/tab-peers.ts';
 import { MemoryStorage } from './memory-storage.ts';
 
 const read = (path: string) => JSON.parse(readFileSync(new URL(`../../public/${path}`, import.meta.url), 'utf8'));

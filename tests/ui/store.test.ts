@@ -1,9 +1,9 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import type { CreatureFile, GaitFile } from '../../src/formats/types.ts';
-import { fitGait } from '../../src/ui/fit-gait.ts';
+import { fitGait } from '../../src/ui/files/fit-gait.ts';
 import { MAX_UNDO_BYTES, MAX_UNDO_STEPS } from '../../src/limits.ts';
-import { cloneJson, jsonBytes, Store } from '../../src/ui/store.ts';
+import { cloneJson, jsonBytes, Store } from '../../src/ui/app/store.ts';
 
 const creature = JSON.parse(readFileSync('public/creatures/luxo.json', 'utf8')) as CreatureFile;
 const gait = JSON.parse(readFileSync('public/gaits/luxo-hop.json', 'utf8')) as GaitFile;

@@ -7,7 +7,7 @@
 // 15° angles (range handles to 5°) unless Alt is held; Delete removes the selected link or contact.
 import type { CreatureFile, Vec2 } from '../../formats/types.ts';
 import { compile, createState, updateKinematics } from '../../sim/index.ts';
-import { drawScene, fitCamera, type Camera } from '../render-creature.ts';
+import { drawScene, fitCamera, type Camera } from '../view/render-creature.ts';
 import { linkPoses, toLocal, toWorld, type LinkPose } from './designer.ts';
 
 export type Selection = { kind: 'link'; name: string } | { kind: 'joint'; name: string } | { kind: 'contact'; link: string; index: number } | null;

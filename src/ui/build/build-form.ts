@@ -3,7 +3,7 @@
 // world (gravity, ground, dt). Each field asks for one designer edit when it changes; a field that
 // does not hold a number is refused next to it and changes nothing.
 import type { CreatureFile } from '../../formats/types.ts';
-import { h } from '../dom.ts';
+import { h } from '../app/dom.ts';
 import type { Selection } from './build-canvas.ts';
 import { copyLimb, deleteContact, deleteLink, jointDeg, setJoint, setLink, setWorld, type Edit } from './designer.ts';
 

@@ -7,11 +7,11 @@
 // Optimise tab and starts a short random phase for the creature.
 import { serialiseCreature } from '../../formats/index.ts';
 import type { CreatureFile, GaitFile, Vec2 } from '../../formats/types.ts';
-import { download, h } from '../dom.ts';
-import { fitGait } from '../fit-gait.ts';
-import type { OptimiseSettings } from '../optimise-panel.ts';
-import { entryLabel } from '../shipped.ts';
-import type { AppContext } from '../panels.ts';
+import { download, h } from '../app/dom.ts';
+import { fitGait } from '../files/fit-gait.ts';
+import type { OptimiseSettings } from '../optimise/optimise-panel.ts';
+import { entryLabel } from '../files/shipped.ts';
+import type { AppContext } from '../app/panels.ts';
 import { BuildCanvas, type Selection } from './build-canvas.ts';
 import { selectionForm, worldForm, type Apply } from './build-form.ts';
 import { addChild, deleteContact, deleteLink, jointDeg, moveEnd, newCreature, putContact, setJoint, type Edit } from './designer.ts';
