@@ -14,7 +14,7 @@ import { AnalysisChart, type Series } from './analysis-chart.ts';
 import { bifurcationCsv, paramUnit, parameterOptions, sweepCsv, traceGait, variableOptions, withInterpolation, type GaitTrace } from './analysis-compute.ts';
 import { makePhaseClient, type PeriodReport } from './analysis-phase.ts';
 import { download, h } from '../app/dom.ts';
-import type { AppContext } from '../app/panels.ts';
+import type { AppContext } from '../app/context.ts';
 import { bindTabs } from '../app/tabs.ts';
 
 const DEG = 180 / Math.PI;

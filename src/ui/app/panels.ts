@@ -4,27 +4,16 @@ import { titleOf } from '../sessions/autosave.ts';
 import { initAnalysisPanel } from '../analysis/analysis-panel.ts';
 import { initBuildPanel } from '../build/build-panel.ts';
 import { initCreaturePanel } from '../creature/creature-panel.ts';
-import type { ErrorBox } from './errors.ts';
 import { initFilesPanel } from '../files/files-panel.ts';
-import type { LiveView } from '../view/live-view.ts';
 import { initOptimisePanel, type OptimiseSettings } from '../optimise/optimise-panel.ts';
-import type { PoseEditor } from '../editor/pose-editor.ts';
 import { loadEntry, type Entry } from '../files/shipped.ts';
-import type { Doc, Store } from './store.ts';
+import type { Doc } from './store.ts';
 import { onUiChange, readUi } from './ui-state.ts';
 import type { SessionManager, Started } from '../sessions/session-manager.ts';
 import { docOf, initSessionsList, Notices, reportKept, restoreInto } from '../sessions/sessions-ui.ts';
 import { AUTOSAVE_DELAY_MS } from '../../limits.ts';
-import type { Verdicts } from '../score/verdicts.ts';
-
-export interface AppContext {
-  store: Store;
-  live: LiveView;
-  errors: ErrorBox;
-  entries: Entry[];
-  editor: PoseEditor;
-  verdicts: Verdicts; // trust verdicts in Web Workers, shared by the editor and the optimiser
-}
+import type { AppContext } from './context.ts';
+import type { ErrorBox } from './errors.ts';
 
 export interface Startup {
   doc: Doc;

@@ -11,7 +11,7 @@ import { download, h } from '../app/dom.ts';
 import { fitGait } from '../files/fit-gait.ts';
 import type { OptimiseSettings } from '../optimise/optimise-panel.ts';
 import { entryLabel } from '../files/shipped.ts';
-import type { AppContext } from '../app/panels.ts';
+import type { AppContext } from '../app/context.ts';
 import { BuildCanvas, type Selection } from './build-canvas.ts';
 import { selectionForm, worldForm, type Apply } from './build-form.ts';
 import { addChild, deleteContact, deleteLink, jointDeg, moveEnd, newCreature, putContact, setJoint, type Edit } from './designer.ts';

@@ -7,7 +7,7 @@ import type { CreatureFile } from '../../formats/types.ts';
 import { h } from '../app/dom.ts';
 import { fitGait } from '../files/fit-gait.ts';
 import { docFromText, fileTooLarge, textTooLarge } from '../files/import-file.ts';
-import type { AppContext } from '../app/panels.ts';
+import type { AppContext } from '../app/context.ts';
 
 interface Param { label: string; unit: string; get(c: CreatureFile): number; set(c: CreatureFile, v: number): void }
 

@@ -5,7 +5,7 @@ import { shareUrl } from '../../formats/share-link.ts';
 import { download, h } from '../app/dom.ts';
 import { withCreature } from './fit-gait.ts';
 import type { OptimiseSettings } from '../optimise/optimise-panel.ts';
-import type { AppContext } from '../app/panels.ts';
+import type { AppContext } from '../app/context.ts';
 
 const slug = (s: string) => s.toLowerCase().replace(/[^a-z0-9]+/g, '-').replace(/^-|-$/g, '') || 'windup';
 

@@ -18,7 +18,7 @@ import { APP_VERSION } from '../../version.ts';
 import { download, h } from '../app/dom.ts';
 import { Gallery } from './gallery.ts';
 import { makeFields, requireRobust, setFields, STRATEGY_LABELS, synthSettings, workerCount } from './optimise-form.ts';
-import type { AppContext } from '../app/panels.ts';
+import type { AppContext } from '../app/context.ts';
 import { scoreBadge, type ScoreVerdict } from '../score/score-badge.ts';
 import { ScoreChart } from './score-chart.ts';
 import { nominalScore } from '../score/trial-score.ts';
