@@ -46,6 +46,12 @@ export const MAX_PROBLEMS_SHOWN = 20;
 
 /** Parallel workers: never more than the machine's cores (CLI) or hardwareConcurrency (app). */
 export const MAX_WORKERS = 64;
+/** The app's search hands the pool about this many trials per worker at a time, so that Pause
+ *  holds a large batch between chunks (src/ui/optimise/search-evaluator.ts). */
+export const TRIALS_PER_WORKER_CHUNK = 4;
+/** Ensemble members gathered per point in the app's search; raced-out points never complete, so
+ *  the oldest are dropped beyond this many. */
+export const MAX_PARTIAL_POINTS = 4096;
 
 /** Rows of a trace (`simulate --trace`): written as a stream, one row at a time. */
 export const MAX_TRACE_ROWS = 10_000_000;

@@ -4,12 +4,12 @@
 // loaded gait and marks it modified.
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
-import { openApp, pressed, SCREENSHOTS } from './helpers.ts';
+import { allErrors, openApp, pressed, SCREENSHOTS, waitForError } from './helpers.ts';
 import { useServedApp } from './served-app.ts';
 
 const env = useServedApp();
 
-const errorsText = async (page: Page) => (await page.getByTestId('errors').textContent()) ?? '';
+const errorsText = allErrors;
 const gaitShown = (page: Page) => page.locator('#gait-select option:checked').textContent();
 
 describe('app fixes in Chromium', () => {
@@ -91,7 +91,7 @@ describe('app fixes in Chromium', () => {
       await page.getByRole('tab', { name: 'Creature' }).click();
       const gait = { ...(await page.evaluate(() => window.windupApp!.doc().gait)), format: 'windup-gait/9' };
       await page.getByTestId('import-file').setInputFiles({ name: 'future.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(gait)) });
-      await page.waitForFunction(() => /future\.json/.test(document.querySelector('[data-testid="errors"]')!.textContent ?? ''));
+      await waitForError(page, /future\.json/);
       const text = await errorsText(page);
       expect(text).toContain('windup-gait/1');
       expect(text).not.toContain('windup-creature/1');

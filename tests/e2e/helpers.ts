@@ -224,3 +224,14 @@ export function expectSmooth(perf: MainThread, expect: (v: number) => { toBeLess
   expect(perf.frames).toBeGreaterThan(10);
   expect(perf.maxGap).toBeLessThan(250);
 }
+
+/** Every error message shown: the box at the top and those beside the control that caused them. */
+export async function allErrors(page: Page): Promise<string> {
+  return page.evaluate(() => [...document.querySelectorAll('[data-testid="errors"], [data-testid="error-near"]')].map((e) => e.textContent ?? '').join('\n'));
+}
+
+/** Waits until some error message (top box or beside its cause) matches `re`. */
+export async function waitForError(page: Page, re: RegExp): Promise<void> {
+  await page.waitForFunction(([src, flags]) => new RegExp(src, flags).test(
+    [...document.querySelectorAll('[data-testid="errors"], [data-testid="error-near"]')].map((e) => e.textContent ?? '').join('\n')), [re.source, re.flags], { timeout: WAIT });
+}

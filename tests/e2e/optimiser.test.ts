@@ -207,8 +207,11 @@ describe('optimiser in Chromium', () => {
 
       await page.locator('#opt-random').fill('0');
       await page.getByTestId('optimise-start').click();
-      await page.waitForFunction(() => /Random gaits N/.test(document.querySelector('[data-testid="errors"]')!.textContent ?? ''));
-      expect(await page.getByRole('alert').textContent()).not.toMatch(/all 0 random gaits failed/);
+      // The message sits right after the field that caused it (not in the box at the top).
+      await page.waitForFunction(() => /Random gaits N/.test(document.querySelector('[data-testid="error-near"]')?.textContent ?? ''));
+      expect(await page.getByTestId('error-near').textContent()).not.toMatch(/all 0 random gaits failed/);
+      expect(await page.evaluate(() => document.querySelector('[data-testid="error-near"]')!.previousElementSibling?.contains(document.getElementById('opt-random')))).toBe(true);
+      expect(await page.getByTestId('errors').textContent()).toBe('');
       expect(app.problems).toEqual([]);
     } finally {
       await app.close();

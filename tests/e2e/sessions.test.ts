@@ -5,7 +5,7 @@ import { readFileSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
-import { installHelpers, openApp, SCREENSHOTS } from './helpers.ts';
+import { allErrors, installHelpers, openApp, SCREENSHOTS, waitForError } from './helpers.ts';
 import { useServedApp } from './served-app.ts';
 
 const env = useServedApp();
@@ -251,8 +251,8 @@ async function importRefused(name: string, buffer: Buffer, message: string): Pro
     const before = await stored(page);
     await page.getByRole('tab', { name: 'Creature' }).click();
     await page.getByTestId('import-file').setInputFiles({ name, mimeType: 'application/json', buffer });
-    await page.waitForFunction((n) => (document.querySelector('[data-testid="errors"]')!.textContent ?? '').includes(n), name);
-    expect(await page.getByTestId('errors').textContent()).toContain(message);
+    await waitForError(page, new RegExp(name.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')));
+    expect(await allErrors(page)).toContain(message);
     expect(await doc(page)).toEqual(work);
     await page.waitForTimeout(600);
     const states = (x: Record<string, string>) => Object.values(x).map((v) => JSON.stringify(JSON.parse(v).state));

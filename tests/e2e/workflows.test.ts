@@ -4,7 +4,7 @@
 import { readFile } from 'node:fs/promises';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
-import { expectSmooth, openApp, readMainThread, SCREENSHOTS, score, scoreChangedFrom, stats, watchMainThread } from './helpers.ts';
+import { allErrors, expectSmooth, openApp, readMainThread, SCREENSHOTS, score, scoreChangedFrom, stats, waitForError, watchMainThread } from './helpers.ts';
 import { useServedApp } from './served-app.ts';
 
 const env = useServedApp();
@@ -303,19 +303,22 @@ describe('files, sharing and autosave', () => {
       luxo.joints[0].actuator.kp = -1;
       const input = page.getByTestId('import-file');
       await input.setInputFiles({ name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(luxo)) });
-      await page.waitForFunction(() => /kp/.test(document.querySelector('[data-testid="errors"]')!.textContent ?? ''));
-      const errors = (await page.getByRole('alert').textContent())!;
+      await waitForError(page, /kp/);
+      const errors = await allErrors(page);
+      // Beside its cause: right after the file field, not in the box at the top.
+      expect(await page.evaluate(() => document.querySelector('[data-testid="error-near"][data-source="import"]')!.previousElementSibling!.contains(document.querySelector('[data-testid="import-file"]')))).toBe(true);
+      expect(await page.getByTestId('errors').textContent()).toBe('');
       expect(errors).toContain('broken.json');
       expect(errors).toContain('joints[0].actuator.kp');
       expect(await doc(page)).toEqual(work);
       await input.setInputFiles({ name: 'garbage.json', mimeType: 'application/json', buffer: Buffer.from('{"format": "windup-gait/1", poses') });
-      await page.waitForFunction(() => /garbage\.json[^]*JSON/.test(document.querySelector('[data-testid="errors"]')!.textContent ?? ''));
+      await waitForError(page, /garbage\.json[^]*JSON/);
       expect(await doc(page)).toEqual(work);
 
       // The JSON editor validates as one types; invalid JSON is never applied.
       const text = page.getByTestId('creature-json');
       await text.fill((await text.inputValue()).replace('"gravity": 9.81', '"gravity": "strong"'));
-      await page.waitForFunction(() => /creature JSON[^]*gravity/.test(document.querySelector('[data-testid="errors"]')!.textContent ?? ''));
+      await waitForError(page, /creature JSON[^]*gravity/);
       expect(await page.getByRole('button', { name: 'Apply JSON' }).isDisabled()).toBe(true);
       await page.screenshot({ path: SCREENSHOTS + 'app-creature-errors.png' });
       expect(await doc(page)).toEqual(work);
@@ -323,7 +326,7 @@ describe('files, sharing and autosave', () => {
       const gait = { ...work.gait, poses: work.gait.poses.map((p) => ({ ...p, A1: 120 })) };
       await input.setInputFiles({ name: 'good-gait.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(gait)) });
       await page.waitForFunction(() => window.windupApp!.doc().gait.poses[0].A1 === 120);
-      expect(await page.getByRole('alert').textContent()).not.toContain('.json'); // the import errors are gone
+      expect(await allErrors(page)).not.toContain('.json'); // the import errors are gone
       expect(app.problems).toEqual([]);
     } finally {
       await app.close();

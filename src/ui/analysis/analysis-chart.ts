@@ -113,34 +113,9 @@ export class AnalysisChart {
     svg.selectAll('*').remove();
     svg.attr('font-family', 'system-ui, sans-serif').attr('font-size', 11);
     svg.append('rect').attr('width', W).attr('height', H).attr('fill', '#ffffff');
-    const xs: number[] = [], ys: number[] = [];
-    for (const s of spec.series) {
-      for (let i = 0; i < s.x.length; i++) {
-        if (Number.isFinite(s.x[i])) xs.push(s.x[i]);
-        if (Number.isFinite(s.y[i])) ys.push(s.y[i]);
-      }
-    }
-    for (const m of spec.marks ?? []) xs.push(m.x);
-    const ext = (v: number[], pad: number): [number, number] => {
-      if (v.length === 0) return [0, 1];
-      let lo = Infinity, hi = -Infinity;
-      for (const a of v) { if (a < lo) lo = a; if (a > hi) hi = a; }
-      if (hi - lo < 1e-12) { const d = Math.abs(hi) * 0.05 || 0.5; return [lo - d, hi + d]; }
-      return [lo - (hi - lo) * pad, hi + (hi - lo) * pad];
-    };
-    let xd = ext(xs, 0.02), yd = ext(ys, 0.05);
-    if (spec.square) { const lo = Math.min(xd[0], yd[0]), hi = Math.max(xd[1], yd[1]); xd = yd = [lo, hi]; }
-    // The legend flows in rows above the plot, so that it never hides a curve.
-    const legend = spec.series.filter((s) => s.label);
-    const placed: { s: Series; x: number; row: number }[] = [];
-    let lx = M.left, row = 0;
-    for (const s of legend) {
-      const w = 22 + s.label!.length * 5.6 + 12;
-      if (lx + w > W - M.right && lx > M.left) { lx = M.left; row++; }
-      placed.push({ s, x: lx, row });
-      lx += w;
-    }
-    const top = M.top + (legend.length ? (row + 1) * 13 + 4 : 0);
+    const [xd, yd] = domains(spec);
+    const { placed, rows } = placeLegend(spec.series, W);
+    const top = M.top + (placed.length ? rows * 13 + 4 : 0);
     const x = d3.scaleLinear().domain(xd).range([M.left, W - M.right]);
     const y = d3.scaleLinear().domain(yd).range([H - M.bottom, top]);
     this.x = x;
@@ -160,47 +135,92 @@ export class AnalysisChart {
       if (m.label) svg.append('text').attr('x', x(m.x) + 3).attr('y', H - M.bottom - 4).attr('fill', m.colour).attr('font-size', 10).text(m.label);
     }
     const bottom = H - M.bottom - 5;
-    for (const s of spec.series) {
-      const n = s.x.length;
-      let d = '';
-      if (s.kind === 'line') {
-        let pen = false;
-        for (let i = 0; i < n; i++) {
-          const ok = Number.isFinite(s.x[i]) && Number.isFinite(s.y[i]);
-          if (!ok) { pen = false; continue; }
-          d += `${pen ? 'L' : 'M'}${x(s.x[i]).toFixed(1)},${y(s.y[i]).toFixed(1)}`;
-          pen = true;
-        }
-        svg.append('path').attr('d', d).attr('fill', 'none').attr('stroke', s.colour).attr('stroke-width', s.width ?? 1.5)
-          .attr('stroke-opacity', s.opacity ?? 1).attr('stroke-dasharray', s.dash ?? null).attr('stroke-linejoin', 'round');
-      } else if (s.kind === 'dots') {
-        for (let i = 0; i < n; i++) {
-          if (!Number.isFinite(s.x[i]) || !Number.isFinite(s.y[i])) continue;
-          d += `M${x(s.x[i]).toFixed(1)},${y(s.y[i]).toFixed(1)}h0.01`;
-        }
-        svg.append('path').attr('d', d).attr('stroke', s.colour).attr('stroke-width', s.width ?? 3).attr('stroke-linecap', 'round')
-          .attr('stroke-opacity', s.opacity ?? 1).attr('fill', 'none');
-      } else {
-        for (let i = 0; i < n; i++) {
-          if (!Number.isFinite(s.x[i])) continue;
-          const px = x(s.x[i]), py = Number.isFinite(s.y[i]) ? y(s.y[i]) : bottom;
-          d += `M${(px - 3).toFixed(1)},${(py - 3).toFixed(1)}l6,6m0,-6l-6,6`;
-        }
-        svg.append('path').attr('d', d).attr('stroke', s.colour).attr('stroke-width', s.width ?? 1.6).attr('fill', 'none');
-      }
-    }
-    for (const { s, x: px, row: r } of placed) {
-      const g = svg.append('g').attr('transform', `translate(${px},${M.top - 2 + 13 * r})`);
-      if (s.kind === 'crosses') g.append('path').attr('d', 'M5,-3l6,6m0,-6l-6,6').attr('stroke', s.colour).attr('stroke-width', 1.6);
-      else g.append('line').attr('x1', 2).attr('x2', 18).attr('stroke', s.colour).attr('stroke-width', s.kind === 'dots' ? 4 : 2)
-        .attr('stroke-dasharray', s.dash ?? null).attr('stroke-linecap', s.kind === 'dots' ? 'round' : null)
-        .attr('stroke-opacity', s.kind === 'dots' ? s.opacity ?? 1 : Math.max(0.5, s.opacity ?? 1));
-      g.append('text').attr('x', 22).attr('dy', '0.32em').attr('fill', '#1d2430').attr('font-size', 10).text(s.label!);
-    }
+    for (const s of spec.series) drawSeries(svg, s, x, y, bottom);
+    drawLegend(svg, placed);
   }
 
   toSvgText(): string {
     if (this.pending) this.flush();
     return new XMLSerializer().serializeToString(this.svg);
+  }
+}
+
+type Svg = d3.Selection<SVGSVGElement, unknown, null, undefined>;
+type Scale = d3.ScaleLinear<number, number>;
+
+/** The x and y domains of the finite values (and the marks), padded; square charts share one. */
+function domains(spec: ChartSpec): [[number, number], [number, number]] {
+  const xs: number[] = [], ys: number[] = [];
+  for (const s of spec.series) {
+    for (let i = 0; i < s.x.length; i++) {
+      if (Number.isFinite(s.x[i])) xs.push(s.x[i]);
+      if (Number.isFinite(s.y[i])) ys.push(s.y[i]);
+    }
+  }
+  for (const m of spec.marks ?? []) xs.push(m.x);
+  const ext = (v: number[], pad: number): [number, number] => {
+    if (v.length === 0) return [0, 1];
+    let lo = Infinity, hi = -Infinity;
+    for (const a of v) { if (a < lo) lo = a; if (a > hi) hi = a; }
+    if (hi - lo < 1e-12) { const d = Math.abs(hi) * 0.05 || 0.5; return [lo - d, hi + d]; }
+    return [lo - (hi - lo) * pad, hi + (hi - lo) * pad];
+  };
+  let xd = ext(xs, 0.02), yd = ext(ys, 0.05);
+  if (spec.square) { const lo = Math.min(xd[0], yd[0]), hi = Math.max(xd[1], yd[1]); xd = yd = [lo, hi]; }
+  return [xd, yd];
+}
+
+/** The legend flows in rows above the plot, so that it never hides a curve. */
+function placeLegend(series: Series[], W: number): { placed: { s: Series; x: number; row: number }[]; rows: number } {
+  const legend = series.filter((s) => s.label);
+  const placed: { s: Series; x: number; row: number }[] = [];
+  let lx = M.left, row = 0;
+  for (const s of legend) {
+    const w = 22 + s.label!.length * 5.6 + 12;
+    if (lx + w > W - M.right && lx > M.left) { lx = M.left; row++; }
+    placed.push({ s, x: lx, row });
+    lx += w;
+  }
+  return { placed, rows: row + 1 };
+}
+
+function drawSeries(svg: Svg, s: Series, x: Scale, y: Scale, bottom: number): void {
+  const n = s.x.length;
+  let d = '';
+  if (s.kind === 'line') {
+    let pen = false;
+    for (let i = 0; i < n; i++) {
+      const ok = Number.isFinite(s.x[i]) && Number.isFinite(s.y[i]);
+      if (!ok) { pen = false; continue; }
+      d += `${pen ? 'L' : 'M'}${x(s.x[i]).toFixed(1)},${y(s.y[i]).toFixed(1)}`;
+      pen = true;
+    }
+    svg.append('path').attr('d', d).attr('fill', 'none').attr('stroke', s.colour).attr('stroke-width', s.width ?? 1.5)
+      .attr('stroke-opacity', s.opacity ?? 1).attr('stroke-dasharray', s.dash ?? null).attr('stroke-linejoin', 'round');
+  } else if (s.kind === 'dots') {
+    for (let i = 0; i < n; i++) {
+      if (!Number.isFinite(s.x[i]) || !Number.isFinite(s.y[i])) continue;
+      d += `M${x(s.x[i]).toFixed(1)},${y(s.y[i]).toFixed(1)}h0.01`;
+    }
+    svg.append('path').attr('d', d).attr('stroke', s.colour).attr('stroke-width', s.width ?? 3).attr('stroke-linecap', 'round')
+      .attr('stroke-opacity', s.opacity ?? 1).attr('fill', 'none');
+  } else {
+    for (let i = 0; i < n; i++) {
+      if (!Number.isFinite(s.x[i])) continue;
+      const px = x(s.x[i]), py = Number.isFinite(s.y[i]) ? y(s.y[i]) : bottom;
+      d += `M${(px - 3).toFixed(1)},${(py - 3).toFixed(1)}l6,6m0,-6l-6,6`;
+    }
+    svg.append('path').attr('d', d).attr('stroke', s.colour).attr('stroke-width', s.width ?? 1.6).attr('fill', 'none');
+  }
+}
+
+function drawLegend(svg: Svg, placed: { s: Series; x: number; row: number }[]): void {
+  for (const { s, x: px, row: r } of placed) {
+    const g = svg.append('g').attr('transform', `translate(${px},${M.top - 2 + 13 * r})`);
+    if (s.kind === 'crosses') g.append('path').attr('d', 'M5,-3l6,6m0,-6l-6,6').attr('stroke', s.colour).attr('stroke-width', 1.6);
+    else g.append('line').attr('x1', 2).attr('x2', 18).attr('stroke', s.colour).attr('stroke-width', s.kind === 'dots' ? 4 : 2)
+      .attr('stroke-dasharray', s.dash ?? null).attr('stroke-linecap', s.kind === 'dots' ? 'round' : null)
+      .attr('stroke-opacity', s.kind === 'dots' ? s.opacity ?? 1 : Math.max(0.5, s.opacity ?? 1));
+    g.append('text').attr('x', 22).attr('dy', '0.32em').attr('fill', '#1d2430').attr('font-size', 10).text(s.label!);
   }
 }

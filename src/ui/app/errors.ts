@@ -1,8 +1,11 @@
-// The app's error messages. Each source (the JSON editor, an import, a share link, the live view)
+// The app's error messages. Each source (the JSON editor, an import, a share link, the live view,
+// the optimiser's form, an analysis view)
 // owns its lines, so that fixing one problem does not hide another; each can be dismissed by the
 // user (the × beside it) and stays away until that source reports again (`show` is called only
 // when its cause happens). A source may name the element that caused it: its message is then
 // shown right after that element instead of in the one box at the top (`data-testid="errors"`).
+// Every panel has it as `ctx.errors`; what has no element of its own (start-up, a share link
+// opened, the autosave) uses the box at the top.
 export class ErrorBox {
   private readonly lines = new Map<string, string[]>();
   private readonly near = new Map<string, { anchor: Element; block: HTMLElement }>();

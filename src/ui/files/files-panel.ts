@@ -28,6 +28,11 @@ export function initFilesPanel(root: HTMLElement, ctx: AppContext, settings: Opt
     setTimeout(() => (copy.textContent = 'Copy'), 1500);
   });
   const record = btn('Record WebM', () => toggleRecording(), { 'data-testid': 'record' });
+  // Rows that messages are shown beside: a share link that cannot be made, a video that cannot be recorded.
+  const shareRow = h('div', { class: 'row' }, link, linkText, copy);
+  const liveRow = h('div', { class: 'row' },
+    btn('Snapshot PNG', () => live.canvas.toBlob((b) => b && download(`${slug(store.doc.creature.name)}.png`, b))),
+    record);
   root.append(
     h('h2', { text: 'Files & sharing' }),
     h('h3', { text: 'Export' }),
@@ -38,11 +43,9 @@ export function initFilesPanel(root: HTMLElement, ctx: AppContext, settings: Opt
     h('p', { class: 'hint', text: 'Load files back with “Load a creature or gait file” in the Creature panel.' }),
     h('h3', { text: 'Share' }),
     h('p', { class: 'hint', text: 'The link carries the creature, the gait and the optimiser settings (seed included), compressed in the URL; opening it restores exactly this state.' }),
-    h('div', { class: 'row' }, link, linkText, copy),
+    shareRow,
     h('h3', { text: 'Live view' }),
-    h('div', { class: 'row' },
-      btn('Snapshot PNG', () => live.canvas.toBlob((b) => b && download(`${slug(store.doc.creature.name)}.png`, b))),
-      record));
+    liveRow);
 
   let version = 0;
   const update = async () => {
@@ -54,7 +57,7 @@ export function initFilesPanel(root: HTMLElement, ctx: AppContext, settings: Opt
       linkText.value = url;
       errors.clear('share link');
     } catch (e) {
-      if (mine === version) errors.show('share link', (e as Error).message);
+      if (mine === version) errors.show('share link', (e as Error).message, shareRow);
     }
   };
   store.subscribe(() => void update());
@@ -64,9 +67,9 @@ export function initFilesPanel(root: HTMLElement, ctx: AppContext, settings: Opt
   let recorder: MediaRecorder | null = null;
   function toggleRecording(): void {
     if (recorder) { recorder.stop(); return; }
-    if (typeof MediaRecorder === 'undefined' || !live.canvas.captureStream) { errors.show('video', 'this browser cannot record a canvas (no MediaRecorder)'); return; }
+    if (typeof MediaRecorder === 'undefined' || !live.canvas.captureStream) { errors.show('video', 'this browser cannot record a canvas (no MediaRecorder)', liveRow); return; }
     const type = ['video/webm;codecs=vp9', 'video/webm;codecs=vp8', 'video/webm'].find((t) => MediaRecorder.isTypeSupported(t));
-    if (!type) { errors.show('video', 'this browser cannot record WebM'); return; }
+    if (!type) { errors.show('video', 'this browser cannot record WebM', liveRow); return; }
     const chunks: Blob[] = [];
     const r = new MediaRecorder(live.canvas.captureStream(30), { mimeType: type });
     r.ondataavailable = (e) => e.data.size && chunks.push(e.data);

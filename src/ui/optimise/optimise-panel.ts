@@ -6,7 +6,7 @@
 // applied only while the editor holds that creature again. Stop keeps the best point found so far.
 import type { CreatureFile, GaitFile } from '../../formats/types.ts';
 import { trustSummary, type TrustReport } from '../../analysis/trust.ts';
-import { combineMembers, memberCount, type EvalJob, type EvalResult } from '../../search/evaluation.ts';
+import { memberCount, type EvalResult } from '../../search/evaluation.ts';
 import { abortError, type Evaluator } from '../../search/evaluator.ts';
 import { generateAndTest } from '../../search/generate-and-test.ts';
 import { DEFAULT_FINALISTS, finalists, recheckFinalists, trustOptionsFor, type Seen } from '../../search/robustness.ts';
@@ -14,15 +14,18 @@ import { fromGaitFile, makeSpace, toGaitFile, type Space } from '../../search/sp
 import { defaultSettings, runStrategy, type SynthSettings } from '../../search/synth.ts';
 import { createWebPool } from '../../search/web-pool.ts';
 import { compile } from '../../sim/index.ts';
-import { APP_VERSION } from '../../version.ts';
-import { download, h } from '../app/dom.ts';
-import { Gallery } from './gallery.ts';
-import { makeFields, requireRobust, setFields, STRATEGY_LABELS, synthSettings, workerCount } from './optimise-form.ts';
+import { download } from '../app/dom.ts';
 import type { AppContext } from '../app/context.ts';
 import { scoreBadge, type ScoreVerdict } from '../score/score-badge.ts';
-import { ScoreChart } from './score-chart.ts';
-import { nominalScore } from '../score/trial-score.ts';
 import { CARD_TRUST, CHECKING, unchecked, verdictBadge } from '../score/verdicts.ts';
+import { Gallery } from './gallery.ts';
+import { buildOptimiseDom, type OptimiseDom } from './optimise-dom.ts';
+import { makeFields, requireRobust, setFields, STRATEGY_LABELS, synthSettings, workerCount } from './optimise-form.ts';
+import { PauseGate } from './pause-gate.ts';
+import { provenance, withNominal } from './provenance.ts';
+import { RunStatus } from './run-status.ts';
+import { ScoreChart } from './score-chart.ts';
+import { searchEvaluator } from './search-evaluator.ts';
 
 /** The panel's settings as plain values (for share links), and a way to set them back. */
 export interface OptimiseSettings {
@@ -49,347 +52,313 @@ interface Results {
   trust: TrustReport | null; // the best's verdict, recorded in its provenance
 }
 
-export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseSettings {
-  const f = makeFields(navigator.hardwareConcurrency || 2);
-  const start = h('button', { type: 'button', class: 'primary', 'data-testid': 'optimise-start', text: 'Start' });
-  const pause = h('button', { type: 'button', 'data-testid': 'optimise-pause', text: 'Pause', disabled: true });
-  const stop = h('button', { type: 'button', 'data-testid': 'optimise-stop', text: 'Stop', disabled: true });
-  const apply = h('button', { type: 'button', 'data-testid': 'optimise-apply', text: 'Apply best to editor', disabled: true });
-  const bar = h('progress', { max: 1, value: 0, 'aria-label': 'Optimisation progress' });
-  const status = h('output', { class: 'status', 'data-testid': 'optimise-status', text: 'Idle.' });
-  const badge = h('span', { class: 'badge-slot', 'data-testid': 'best-verdict' });
-  const caption = h('p', { class: 'gallery-caption', 'data-testid': 'gallery-caption' });
-  const galleryEl = h('div', { class: 'gallery', role: 'list', 'aria-label': 'Best random gaits' });
-  const chartBox = h('div', { class: 'chart-box' });
-  const svgButton = h('button', { type: 'button', text: 'Chart SVG' });
-  const pngButton = h('button', { type: 'button', text: 'Chart PNG' });
-  const clearButton = h('button', { type: 'button', text: 'Clear chart' });
-  const fields = Object.values(f);
-  const details = h('details', {}, h('summary', { text: 'Search space, trial, optimiser settings and workers' }),
-    h('div', { class: 'grid' }, ...fields.filter((x) => !x.main).map((x) => x.wrap)));
-  root.append(
-    h('h2', { text: 'Optimise' }),
-    h('div', { class: 'grid' }, ...fields.filter((x) => x.main).map((x) => x.wrap)),
-    details,
-    h('div', { class: 'row' }, start, pause, stop, apply),
-    h('div', { class: 'progress' }, bar, h('div', { class: 'status-line' }, status, badge)),
-    caption, galleryEl, h('p', { class: 'hint', text: 'Click a random gait to load it into the editor; “Improve from: the editor’s gait” refines it.' }),
-    chartBox, h('div', { class: 'row' }, svgButton, pngButton, clearButton));
+/** The search running now: aborted with a reason (`why`) when its creature goes away. */
+interface Search { key: string; name: string; abort: AbortController; why: string | null }
 
-  const chart = new ScoreChart(chartBox);
-  let results: Results | null = null;
-  const fits = () => results !== null && results.key === creatureKey(ctx.store.doc.creature);
-  const gallery = new Gallery(galleryEl, caption, (gait, i) => {
-    if (fits()) ctx.store.edit(`random gait #${i + 1}`, (d) => (d.gait = structuredClone(gait)));
-  });
-  let search: { key: string; name: string; abort: AbortController; why: string | null } | null = null;
-  let paused: { promise: Promise<void>; resume: () => void; since: number } | null = null;
+/** What the steps of one run share. */
+interface Run {
+  s: SynthSettings;
+  sp: Space;
+  creature: CreatureFile;
+  res: Results;
+  ev: Evaluator;
+  signal: AbortSignal;
+  status: RunStatus;
+  unit: string;
+  seen: Seen[]; // every point scored in full, for the finalists of "require robust"
+  bests: Scored[]; // each phase-2 run's best
+}
+
+export function initOptimisePanel(root: HTMLElement, ctx: AppContext): OptimiseSettings {
+  return new OptimisePanel(root, ctx).settings();
+}
+
+class OptimisePanel {
+  private readonly f = makeFields(navigator.hardwareConcurrency || 2);
+  private readonly el: OptimiseDom;
+  private readonly chart: ScoreChart;
+  private readonly gallery: Gallery;
+  private results: Results | null = null;
+  private search: Search | null = null;
+  private gate: PauseGate | null = null; // the running search's
+  private status: RunStatus | null = null; // the running search's
+  private verdictAbort: AbortController | null = null; // the best's verdict: stale at the next run
+  private cardsAbort: AbortController | null = null; // the cards' verdicts: stale when new cards are shown
+
+  constructor(private readonly root: HTMLElement, private readonly ctx: AppContext) {
+    this.el = buildOptimiseDom(root, Object.values(this.f));
+    this.chart = new ScoreChart(this.el.chartBox);
+    this.gallery = new Gallery(this.el.gallery, this.el.caption, (gait, i) => {
+      if (this.fits()) ctx.store.edit(`random gait #${i + 1}`, (d) => (d.gait = structuredClone(gait)));
+    });
+    this.syncDefaults();
+    this.followCreature();
+    this.bindButtons();
+  }
+
+  private fits(): boolean {
+    return this.results !== null && this.results.key === creatureKey(this.ctx.store.doc.creature);
+  }
 
   /** Apply and the gallery only for the creature the results belong to. */
-  const refresh = () => {
-    const ok = fits();
-    apply.disabled = !(ok && (results?.final || results?.top));
-    apply.title = results && !ok ? `The results are ${results.name}'s; load ${results.name} again to apply them` : '';
-    gallery.setApplicable(ok, ctx.store.doc.creature.name);
-  };
+  private refresh(): void {
+    const ok = this.fits(), r = this.results;
+    this.el.apply.disabled = !(ok && (r?.final || r?.top));
+    this.el.apply.title = r && !ok ? `The results are ${r.name}'s; load ${r.name} again to apply them` : '';
+    this.gallery.setApplicable(ok, this.ctx.store.doc.creature.name);
+  }
 
-  // The space defaults follow the creature (synth.ts: 3 × 120 ms for Luxo, 4 × 80 ms otherwise).
-  const syncDefaults = () => {
-    const d = defaultSettings(ctx.store.doc.creature);
-    f.states.input.value = String(d.space.nState);
-    f.duration.input.value = String(d.space.duration * 1000);
-  };
-  syncDefaults();
-  let creatureName = ctx.store.doc.creature.name;
-  ctx.store.subscribe((doc) => {
-    if (search && creatureKey(doc.creature) !== search.key) {
-      search.why = doc.creature.name === search.name ? `${search.name} was edited` : `the creature changed to ${doc.creature.name}`;
-      stopSearch();
-    }
-    if (doc.creature.name !== creatureName) { creatureName = doc.creature.name; syncDefaults(); }
-    refresh();
-  });
+  /** The space defaults follow the creature (synth.ts: 3 × 120 ms for Luxo, 4 × 80 ms otherwise). */
+  private syncDefaults(): void {
+    const d = defaultSettings(this.ctx.store.doc.creature);
+    this.f.states.input.value = String(d.space.nState);
+    this.f.duration.input.value = String(d.space.duration * 1000);
+  }
 
-  const setRunning = (on: boolean) => {
+  /** A search stops when its creature is edited or replaced. */
+  private followCreature(): void {
+    let creatureName = this.ctx.store.doc.creature.name;
+    this.ctx.store.subscribe((doc) => {
+      const search = this.search;
+      if (search && creatureKey(doc.creature) !== search.key) {
+        search.why = doc.creature.name === search.name ? `${search.name} was edited` : `the creature changed to ${doc.creature.name}`;
+        this.stopSearch();
+      }
+      if (doc.creature.name !== creatureName) { creatureName = doc.creature.name; this.syncDefaults(); }
+      this.refresh();
+    });
+  }
+
+  private setRunning(on: boolean): void {
+    const { start, pause, stop } = this.el;
     start.disabled = on;
     pause.disabled = !on;
     stop.disabled = !on;
     pause.textContent = 'Pause';
-    root.setAttribute('aria-busy', String(on));
-  };
-
-  function stopSearch(): void {
-    search?.abort.abort();
-    paused?.resume(); // a paused search must wake up to see the abort
-    paused = null;
+    this.root.setAttribute('aria-busy', String(on));
   }
 
-  const bestGait = (r: Results): GaitFile | null => {
+  private stopSearch(): void {
+    this.search?.abort.abort();
+    this.gate?.resume(); // a paused search must wake up to see the abort
+  }
+
+  private bestGait(r: Results): GaitFile | null {
     if (r.final) return r.final;
     if (!r.top) return null;
     // Running or stopped early: the best so far (its nominal score is one trial on this thread).
     return withNominal(r.creature, toGaitFile(r.space, r.name, r.top.x, { provenance: provenance(r.settings, r.top.score, { stoppedAfterTrials: r.trials }) }), r.settings);
-  };
+  }
 
-  async function run(): Promise<void> {
-    const doc = ctx.store.doc;
-    const creature = doc.creature;
-    const fromEditor = f.from.input.value === 'editor';
-    let s: SynthSettings, workers: number;
+  /** The form's settings, or null with the message beside the form's run buttons. */
+  private readSettings(creature: CreatureFile, gait: GaitFile): { s: SynthSettings; workers: number } | null {
     try {
-      s = synthSettings(f, creature, doc.gait);
-      workers = workerCount(f);
+      const s = synthSettings(this.f, creature, gait);
+      const workers = workerCount(this.f);
+      this.ctx.errors.clear('optimise settings');
+      return { s, workers };
     } catch (e) {
-      ctx.errors.show('optimise settings', (e as Error).message);
-      return;
+      this.ctx.errors.show('optimise settings', (e as Error).message, this.fieldNamed((e as Error).message) ?? this.el.runRow);
+      return null;
     }
-    ctx.errors.clear('optimise settings');
-    chart.setYLabel(s.trial.metric === 'distance' ? `distance in a ${s.trial.duration}-s trial (m)` : `distance / effort in a ${s.trial.duration}-s trial`);
+  }
+
+  /** The form field a message starts with ("Trials / run: …"), if any. */
+  private fieldNamed(message: string): Element | undefined {
+    return Object.values(this.f).find((x) => message.startsWith(`${x.label}:`))?.wrap;
+  }
+
+  private async run(): Promise<void> {
+    const doc = this.ctx.store.doc;
+    const creature = doc.creature;
+    const fromEditor = this.f.from.input.value === 'editor';
+    const read = this.readSettings(creature, doc.gait);
+    if (!read) return;
+    const { s } = read;
     const unit = s.trial.metric === 'distance' ? ' m' : '';
-    const job: EvalJob = { creature, space: s.space, trial: s.trial };
+    this.chart.setYLabel(s.trial.metric === 'distance' ? `distance in a ${s.trial.duration}-s trial (m)` : `distance / effort in a ${s.trial.duration}-s trial`);
+    this.chart.setFinal(null);
     const sp = makeSpace(compile(creature), s.space);
     const key = creatureKey(creature);
-    const abort = new AbortController();
-    const signal = abort.signal;
-    const me = { key, name: creature.name, abort, why: null as string | null };
-    search = me;
+    const me: Search = { key, name: creature.name, abort: new AbortController(), why: null };
+    this.search = me;
     const res: Results = { key, name: creature.name, creature, space: sp, settings: s, top: null, final: null, trials: 0, verdict: null, trust: null };
-    results = res;
-    badge.replaceChildren(scoreBadge(null));
-    chart.setFinal(null);
-    verdictAbort?.abort(); // the previous run's verdicts are stale now
-    const checks = new AbortController();
-    verdictAbort = checks;
-    const robustOnly = requireRobust(f);
-    const trustOptions = trustOptionsFor(s.trial);
-    const pool = createWebPool(job, workers);
-    // Every point scored passes here: the best one is kept whichever phase, run or strategy found
-    // it, so that Stop can offer it (the strategies report only scores while they run). A large
-    // batch (phase 1) goes in chunks, so that Pause holds it too; points are independent, so the
-    // results are the same.
-    // Under the ensemble objective raced candidates are scored as (point, member) tasks: a member's
-    // score is not the point's objective, so members are gathered per point and a point counts
-    // once all of them are in (combined in member order, as every evaluator does: the same number).
-    const members = memberCount(s.trial);
-    const chunk = Math.max(1, Math.ceil((pool.workers * 4) / members)); // points: about 4 trials per worker
-
-    const partial = new Map<string, EvalResult[]>();
-    const seen: Seen[] = []; // every point scored in full, for the finalists of "require robust"
+    this.results = res;
+    this.el.badge.replaceChildren(scoreBadge(null));
+    this.verdictAbort?.abort(); // the previous run's verdicts are stale now
+    const checks = (this.verdictAbort = new AbortController());
+    const robustOnly = requireRobust(this.f);
+    const pool = createWebPool({ creature, space: s.space, trial: s.trial }, read.workers);
+    const seen: Seen[] = [];
+    const gate = (this.gate = new PauseGate());
     const scored = (x: Float64Array, r: EvalResult) => {
       if (robustOnly && Number.isFinite(r.score)) seen.push({ x: Float64Array.from(x), score: r.score });
       if (r.score > (res.top?.score ?? -Infinity)) res.top = { x: Float64Array.from(x), score: r.score };
     };
-    const ev: Evaluator = {
-      workers: pool.workers,
-      async evaluate(xs, o = {}) {
-        const out: EvalResult[] = [];
-        for (let i = 0; i < xs.length; i += chunk) {
-          while (paused) await paused.promise;
-          if (o.signal?.aborted) throw abortError();
-          const part = xs.slice(i, i + chunk);
-          const rs = await pool.evaluate(part, { ...o, onProgress: o.onProgress && ((d) => o.onProgress!(i + d, xs.length)) });
-          rs.forEach((r, k) => {
-            const t = part[k];
-            if (t instanceof Float64Array) { scored(t, r); return; }
-            const id = t.x.join(',');
-            let got = partial.get(id);
-            if (!got) {
-              partial.set(id, (got = []));
-              if (partial.size > 4096) partial.delete(partial.keys().next().value!); // raced-out points never complete
-            }
-            got[t.member] = r;
-            if (got.filter((m) => m !== undefined).length === members) { partial.delete(id); scored(t.x, combineMembers(got, members)); }
-          });
-          out.push(...rs);
-        }
-        return out;
-      },
-      close: () => pool.close(),
-    };
-    const total = (fromEditor ? 1 : s.random) + s.restarts * s.trials;
-    let done = 0, failed = 0, charted = 0;
-    let phase = fromEditor ? 'modify-and-test' : 'random gaits';
-    const t0 = performance.now();
-    let pausedMs = 0; // time spent paused: not part of the rate or the ETA
-    const activeSecs = () => (performance.now() - t0 - pausedMs - (paused ? performance.now() - paused.since : 0)) / 1000;
-    const failures = () => (failed ? ` · ${failed} of ${charted} trials failed (× on the chart)` : '');
-    const objective = members > 1 ? ` (mean of ${members})` : '';
-    const best = () => (res.top ? ` · best ${res.top.score.toFixed(3)}${unit}${objective}` : '');
-    const progress = (phase: string) => {
-      bar.value = total ? done / total : 1;
-      const secs = activeSecs();
-      const rate = secs > 0.05 ? done / secs : 0;
-      const eta = rate > 0 ? (total - done) / rate : Infinity;
-      status.dataset.activeS = secs.toFixed(3);
-      status.dataset.wallS = ((performance.now() - t0) / 1000).toFixed(3);
-      status.value = `${phase}${paused ? ' (paused)' : ''}: ${done} / ${total} trials · ${rate > 0 ? rate.toFixed(0) : '—'} trials/s · ETA ${Number.isFinite(eta) ? `${eta.toFixed(0)} s` : '—'}`
-        + best() + failures();
-    };
-    onPause = (on) => {
-      if (on) paused = { ...makeGate(), since: performance.now() };
-      else if (paused) { pausedMs += performance.now() - paused.since; paused.resume(); paused = null; }
-      progress(phase);
-    };
-    setRunning(true);
-    refresh();
-    progress(phase); // at once: nothing of the previous run stays on screen
+    const members = memberCount(s.trial);
+    const status = (this.status = new RunStatus(this.el, (fromEditor ? 1 : s.random) + s.restarts * s.trials, fromEditor ? 'modify-and-test' : 'random gaits',
+      unit, members > 1 ? ` (mean of ${members})` : '', gate, () => res.top?.score ?? null));
+    const run: Run = { s, sp, creature, res, ev: searchEvaluator(pool, s.trial, gate, scored), signal: me.abort.signal, status, unit, seen, bests: [] };
+    this.setRunning(true);
+    this.refresh();
+    status.show(); // at once: nothing of the previous run stays on screen
     try {
-      let starts: Scored[];
-      if (fromEditor) {
-        const x = fromGaitFile(sp, doc.gait);
-        const [r] = await ev.evaluate([x], { signal });
-        starts = [{ x, score: r.score }];
-        done = 1;
-      } else {
-        const p1 = await generateAndTest(ev, sp, s.random, Math.max(s.keep, s.restarts), s.seed,
-          { signal, onProgress: (d) => { done = d; progress(phase); } });
-        if (signal.aborted) throw abortError();
-        if (p1.modes.length === 0) throw new Error(`all ${s.random} random gaits failed (${p1.fellTrials} fell); nothing to improve — try more random gaits or the fall guard off`);
-        const cards = p1.modes.slice(0, s.keep).map((m) => ({ gait: toGaitFile(sp, creature.name, m.x), score: m.score, verdict: CHECKING }));
-        gallery.show(creature, cards, unit);
-        cardsAbort?.abort(); // the cards shown before are gone
-        cardsAbort = new AbortController();
-        checkCards(creature, cards.map((c) => c.gait), { ...trustOptions, ...CARD_TRUST }, cardsAbort.signal);
-        starts = p1.modes;
-      }
-      phase = 'modify-and-test';
-      res.trials = done;
-      refresh();
-      const runs = await Promise.all(Array.from({ length: s.restarts }, (_, r) => {
-        const from = starts[Math.min(r, starts.length - 1)];
-        const series = chart.addRun(`${STRATEGY_LABELS[s.strategy]}, seed ${s.seed}${s.restarts > 1 ? `, run ${r + 1}` : ''}`);
-        return runStrategy(ev, sp, from, s, r, (_t, rec) => {
-          if (signal.aborted) return;
-          done++;
-          res.trials = done;
-          charted++;
-          if (rec.failed) failed++;
-          chart.push(series, rec.score, rec.best);
-          progress(phase);
-        }, signal);
-      }));
-      let top = runs[0];
-      for (const r of runs) if (r.best.score > top.best.score) top = r;
-      res.top = { x: top.best.x, score: top.best.score };
-      res.final = withNominal(creature, toGaitFile(sp, creature.name, top.best.x, { provenance: provenance(s, top.best.score) }), s);
-      chart.flush();
-      const doneText = `done: ${done} / ${total} trials in ${activeSecs().toFixed(1)} s`;
-      status.value = doneText + best() + failures();
-      if (robustOnly) {
-        // The CLI's --require robust: the best distinct finalists, checked in order until one is robust
-        // (part of the search: Stop or a creature change aborts it).
-        const finals = finalists(sp, runs.map((r) => r.best), seen, DEFAULT_FINALISTS);
-        status.value = `${doneText} · checking up to ${finals.length} finalists for a robust one…`;
-        badge.replaceChildren(scoreBadge(CHECKING));
-        const check = await recheckFinalists(creature, finals.map((p) => toGaitFile(sp, creature.name, p.x)), finals.map((p) => p.score), trustOptions, true,
-          { assess: (c, g, o) => ctx.verdicts.check(c, g, o, signal), onProgress: (d, n) => { status.value = `${doneText} · checked ${d} of ${n} finalists…`; } });
-        const chosen = finals[check.chosen];
-        res.top = { x: chosen.x, score: chosen.score };
-        res.trust = check.report;
-        res.final = withNominal(creature, toGaitFile(sp, creature.name, chosen.x, { provenance: provenance(s, chosen.score, { requireRobust: true, finalists: check.assessed, trust: trustSummary(check.report) }) }), s);
-        status.value = doneText + best() + failures() + (check.robustFound
-          ? ` · robust finalist ${check.chosen + 1} of ${check.assessed.length}`
-          : ` · no robust gait among the ${check.assessed.length} finalists; the best is ${check.report.verdict}`);
-      }
-      showVerdict(res, checks.signal, res.trust);
+      const starts = fromEditor ? await this.scoreEditorGait(run, doc.gait) : await this.randomPhase(run);
+      await this.improve(run, starts);
+      if (robustOnly) await this.pickRobust(run);
+      this.showVerdict(res, checks.signal, res.trust);
     } catch (e) {
-      chart.flush();
+      this.chart.flush();
       if ((e as Error).name === 'AbortError') {
-        status.value = me.why
-          ? `Stopped after ${done} trials: ${me.why}. Its results are for the ${me.name} it started on and are not applied to another creature.`
-          : `Stopped after ${done} trials` + (res.top ? `; best so far ${res.top.score.toFixed(3)}${unit}${objective} — “Apply best” gives it.` : '.');
-        if (!me.why && res.top) showVerdict(res, checks.signal, null);
-      } else { status.value = 'Failed.'; ctx.errors.show('optimise', (e as Error).message); }
+        status.stopped(me.why, me.name);
+        if (!me.why && res.top) this.showVerdict(res, checks.signal, null);
+      } else { status.set('Failed.'); this.ctx.errors.show('optimise', (e as Error).message, this.el.runRow); }
     } finally {
-      if (search === me) search = null;
-      onPause = () => {};
-      paused?.resume();
-      paused = null;
+      if (this.search === me) this.search = null;
+      gate.resume();
+      this.gate = null;
+      this.status = null;
       await pool.close();
-      setRunning(false);
-      refresh();
+      this.setRunning(false);
+      this.refresh();
     }
   }
 
-  /** As the CLI writes it: `score` is the nominal trial's (what `simulate` reproduces), `objective`
-   *  the search's score of the gait (the ensemble mean), absent when the two are the same trial. */
-  const provenance = (s: SynthSettings, objective: number, extra: Record<string, unknown> = {}) => ({
-    metric: s.trial.metric, score: objective, seed: s.seed, appVersion: APP_VERSION, createdBy: 'windup app',
-    ...(memberCount(s.trial) > 1 ? { objective, members: memberCount(s.trial) } : {}),
-    settings: JSON.parse(JSON.stringify({ ...s, seed: undefined })), ...extra,
-  });
-  /** The gait with its provenance `score` replaced by the nominal score (one trial on this thread). */
-  const withNominal = (creature: CreatureFile, g: GaitFile, s: SynthSettings): GaitFile => {
-    if (memberCount(s.trial) <= 1 || !g.provenance) return g;
-    const score = nominalScore(creature, g, s.trial);
-    return { ...g, provenance: { ...g.provenance, score: Number.isFinite(score) ? score : g.provenance.score, ...(Number.isFinite(score) ? {} : { nominalFailed: true }) } };
-  };
-  let onPause: (on: boolean) => void = () => {};
-  let verdictAbort: AbortController | null = null; // the best's verdict: stale at the next run
-  let cardsAbort: AbortController | null = null; // the cards' verdicts: stale when new cards are shown
+  /** "Improve from: the editor's gait": its point, scored once, is the only start. */
+  private async scoreEditorGait(run: Run, gait: GaitFile): Promise<Scored[]> {
+    const x = fromGaitFile(run.sp, gait);
+    const [r] = await run.ev.evaluate([x], { signal: run.signal });
+    run.status.done = 1;
+    return [{ x, score: r.score }];
+  }
+
+  /** Phase 1: N random gaits; the best K distinct ones in the gallery, each checked for trust. */
+  private async randomPhase(run: Run): Promise<Scored[]> {
+    const { s, sp, creature, status, signal } = run;
+    const p1 = await generateAndTest(run.ev, sp, s.random, Math.max(s.keep, s.restarts), s.seed,
+      { signal, onProgress: (d) => { status.done = d; status.show(); } });
+    if (signal.aborted) throw abortError();
+    if (p1.modes.length === 0) throw new Error(`all ${s.random} random gaits failed (${p1.fellTrials} fell); nothing to improve — try more random gaits or the fall guard off`);
+    const cards = p1.modes.slice(0, s.keep).map((m) => ({ gait: toGaitFile(sp, creature.name, m.x), score: m.score, verdict: CHECKING }));
+    this.gallery.show(creature, cards, run.unit);
+    this.cardsAbort?.abort(); // the cards shown before are gone
+    this.cardsAbort = new AbortController();
+    this.checkCards(creature, cards.map((c) => c.gait), { ...trustOptionsFor(s.trial), ...CARD_TRUST }, this.cardsAbort.signal);
+    return p1.modes;
+  }
+
+  /** Phase 2: the runs of modify-and-test, each from a start, drawn on the chart as they go. */
+  private async improve(run: Run, starts: Scored[]): Promise<void> {
+    const { s, sp, creature, res, status, signal } = run;
+    status.phase = 'modify-and-test';
+    res.trials = status.done;
+    this.refresh();
+    const runs = await Promise.all(Array.from({ length: s.restarts }, (_, r) => {
+      const from = starts[Math.min(r, starts.length - 1)];
+      const series = this.chart.addRun(`${STRATEGY_LABELS[s.strategy]}, seed ${s.seed}${s.restarts > 1 ? `, run ${r + 1}` : ''}`);
+      return runStrategy(run.ev, sp, from, s, r, (_t, rec) => {
+        if (signal.aborted) return;
+        status.done++;
+        res.trials = status.done;
+        status.charted++;
+        if (rec.failed) status.failed++;
+        this.chart.push(series, rec.score, rec.best);
+        status.show();
+      }, signal);
+    }));
+    let top = runs[0];
+    for (const r of runs) if (r.best.score > top.best.score) top = r;
+    res.top = { x: top.best.x, score: top.best.score };
+    res.final = withNominal(creature, toGaitFile(sp, creature.name, top.best.x, { provenance: provenance(s, top.best.score) }), s);
+    run.bests = runs.map((r) => r.best);
+    this.chart.flush();
+    status.finish();
+  }
+
+  /** The CLI's --require robust: the best distinct finalists, checked in order until one is robust
+   *  (part of the search: Stop or a creature change aborts it). */
+  private async pickRobust(run: Run): Promise<void> {
+    const { s, sp, creature, res, status, signal } = run;
+    const doneText = status.doneText();
+    const finals = finalists(sp, run.bests, run.seen, DEFAULT_FINALISTS);
+    status.set(`${doneText} · checking up to ${finals.length} finalists for a robust one…`);
+    this.el.badge.replaceChildren(scoreBadge(CHECKING));
+    const check = await recheckFinalists(creature, finals.map((p) => toGaitFile(sp, creature.name, p.x)), finals.map((p) => p.score), trustOptionsFor(s.trial), true,
+      { assess: (c, g, o) => this.ctx.verdicts.check(c, g, o, signal), onProgress: (d, n) => status.set(`${doneText} · checked ${d} of ${n} finalists…`) });
+    const chosen = finals[check.chosen];
+    res.top = { x: chosen.x, score: chosen.score };
+    res.trust = check.report;
+    res.final = withNominal(creature, toGaitFile(sp, creature.name, chosen.x, { provenance: provenance(s, chosen.score, { requireRobust: true, finalists: check.assessed, trust: trustSummary(check.report) }) }), s);
+    status.finish(doneText, check.robustFound
+      ? ` · robust finalist ${check.chosen + 1} of ${check.assessed.length}`
+      : ` · no robust gait among the ${check.assessed.length} finalists; the best is ${check.report.verdict}`);
+  }
 
   /** The best's verdict beside the status and on the chart's final point (a known report is shown at once). */
-  function showVerdict(r: Results, signal: AbortSignal, known: TrustReport | null): void {
-    const g = bestGait(r);
+  private showVerdict(r: Results, signal: AbortSignal, known: TrustReport | null): void {
+    const g = this.bestGait(r);
     if (!g || !r.top) return;
     const score = r.top.score;
     const put = (v: ScoreVerdict) => {
-      if (results !== r) return;
+      if (this.results !== r) return;
       r.verdict = v;
-      badge.replaceChildren(scoreBadge(v));
-      chart.setFinal({ score, verdict: v.verdict });
+      this.el.badge.replaceChildren(scoreBadge(v));
+      this.chart.setFinal({ score, verdict: v.verdict });
     };
     put(CHECKING);
     const done = (t: TrustReport) => {
-      if (results !== r) return;
+      if (this.results !== r) return;
       r.trust = t;
       if (r.final?.provenance) r.final = { ...r.final, provenance: { ...r.final.provenance, trust: trustSummary(t) } };
       put(verdictBadge(t, 'of the best gait, with the search’s trial settings'));
     };
     if (known) { done(known); return; }
-    ctx.verdicts.check(r.creature, g, trustOptionsFor(r.settings.trial), signal)
+    this.ctx.verdicts.check(r.creature, g, trustOptionsFor(r.settings.trial), signal)
       .then(done, (e: Error) => { if (e.name !== 'AbortError') put(unchecked(`No verdict: ${e.message}`)); });
   }
 
   /** Each gallery card's verdict, scaled down (several cards); stale when a new run starts. */
-  function checkCards(creature: CreatureFile, gaits: GaitFile[], options: Parameters<typeof ctx.verdicts.check>[2], signal: AbortSignal): void {
+  private checkCards(creature: CreatureFile, gaits: GaitFile[], options: Parameters<AppContext['verdicts']['check']>[2], signal: AbortSignal): void {
     const note = `scaled down for gallery cards: ${CARD_TRUST.members} starts, ${CARD_TRUST.cycles} cycles`;
     // In reverse: the queue runs the newest request first, so card 1 is checked first.
     for (let i = gaits.length - 1; i >= 0; i--) {
-      ctx.verdicts.check(creature, gaits[i], options, signal).then((t) => gallery.setVerdict(i, verdictBadge(t, note)),
-        (e: Error) => { if (e.name !== 'AbortError') gallery.setVerdict(i, unchecked(`No verdict: ${e.message}`)); });
+      this.ctx.verdicts.check(creature, gaits[i], options, signal).then((t) => this.gallery.setVerdict(i, verdictBadge(t, note)),
+        (e: Error) => { if (e.name !== 'AbortError') this.gallery.setVerdict(i, unchecked(`No verdict: ${e.message}`)); });
     }
   }
 
-  start.addEventListener('click', () => { ctx.errors.clear('optimise'); void run(); });
-  stop.addEventListener('click', () => stopSearch());
-  pause.addEventListener('click', () => {
-    const on = !paused;
-    onPause(on);
-    pause.textContent = on ? 'Resume' : 'Pause';
-  });
-  apply.addEventListener('click', () => {
-    const g = results && fits() ? bestGait(results) : null;
-    const score = results?.top?.score;
-    if (g && score !== undefined) ctx.store.edit(`optimised gait (score ${score.toFixed(3)})`, (d) => (d.gait = structuredClone(g)));
-  });
-  svgButton.addEventListener('click', () => download('windup-scores.svg', chart.toSvgText(), 'image/svg+xml'));
-  pngButton.addEventListener('click', async () => download('windup-scores.png', await chart.toPng()));
-  clearButton.addEventListener('click', () => chart.clear());
+  private bindButtons(): void {
+    const { start, stop, pause, apply, svg, png, clear } = this.el;
+    start.addEventListener('click', () => { this.ctx.errors.clear('optimise'); void this.run(); });
+    stop.addEventListener('click', () => this.stopSearch());
+    pause.addEventListener('click', () => {
+      const gate = this.gate;
+      if (!gate) return;
+      if (gate.paused) gate.resume();
+      else gate.pause();
+      pause.textContent = gate.paused ? 'Resume' : 'Pause';
+      this.status?.show();
+    });
+    apply.addEventListener('click', () => {
+      const r = this.results;
+      const g = r && this.fits() ? this.bestGait(r) : null;
+      const score = r?.top?.score;
+      if (g && score !== undefined) this.ctx.store.edit(`optimised gait (score ${score.toFixed(3)})`, (d) => (d.gait = structuredClone(g)));
+    });
+    svg.addEventListener('click', () => download('windup-scores.svg', this.chart.toSvgText(), 'image/svg+xml'));
+    png.addEventListener('click', async () => download('windup-scores.png', await this.chart.toPng()));
+    clear.addEventListener('click', () => this.chart.clear());
+  }
 
-  const inputs = fields.map((x) => x.input);
-  return {
-    get: () => Object.fromEntries(inputs.map((i) => [i.id.replace(/^opt-/, ''), i.value])),
-    set(values) {
-      const bad = setFields(f, values);
-      if (bad.length) ctx.errors.show('optimise settings', `settings from the link or session held to the form's limits (others kept): ${bad.join('; ')}`);
-    },
-    onChange: (fn) => root.addEventListener('change', fn),
-  };
-}
-
-function makeGate(): { promise: Promise<void>; resume: () => void } {
-  let resume = () => {};
-  const promise = new Promise<void>((r) => (resume = r));
-  return { promise, resume };
+  settings(): OptimiseSettings {
+    const inputs = Object.values(this.f).map((x) => x.input);
+    return {
+      get: () => Object.fromEntries(inputs.map((i) => [i.id.replace(/^opt-/, ''), i.value])),
+      set: (values) => {
+        const bad = setFields(this.f, values);
+        if (bad.length) this.ctx.errors.show('optimise settings', `settings from the link or session held to the form's limits (others kept): ${bad.join('; ')}`);
+      },
+      onChange: (fn) => this.root.addEventListener('change', fn),
+    };
+  }
 }
