@@ -52,6 +52,10 @@ export const TRIALS_PER_WORKER_CHUNK = 4;
 /** Ensemble members gathered per point in the app's search; raced-out points never complete, so
  *  the oldest are dropped beyond this many. */
 export const MAX_PARTIAL_POINTS = 4096;
+/** The live view's canvas height in pixels (its width is 960): it follows the height the page
+ *  gives it (a taller window, a larger view) within these bounds. */
+export const VIEW_MIN_HEIGHT_PX = 200;
+export const VIEW_MAX_HEIGHT_PX = 1200;
 
 /** Rows of a trace (`simulate --trace`): written as a stream, one row at a time. */
 export const MAX_TRACE_ROWS = 10_000_000;

@@ -2,6 +2,7 @@
 // following camera, a strobe of earlier frames, optional contact forces, the selected state's
 // pose as a ghost, and click-drag to push the creature. It only simulates what it shows. It can
 // take the focus: ←/→ push, [ and ] pick a joint, ↑/↓ nudge it in the selected state (bindKeys).
+import { VIEW_MAX_HEIGHT_PX, VIEW_MIN_HEIGHT_PX } from '../../limits.ts';
 import type { CreatureFile, GaitFile } from '../../formats/types.ts';
 import { KEY_PUSH_SPEED, NUDGE_DEG, NUDGE_LARGE_DEG, userAngle } from '../editor/editor-input.ts';
 import { centreOfMass, compile, compileGait, createState, forward, integrate, updateKinematics, type Controller, type Model, type State } from '../../sim/index.ts';
@@ -44,6 +45,7 @@ export class LiveView {
 
   constructor(readonly canvas: HTMLCanvasElement, private readonly onInfo: (info: LiveInfo) => void) {
     this.ctx = canvas.getContext('2d')!;
+    this.followBox();
     this.bindPointer();
     this.bindKeys();
     const frame = (now: number) => {
@@ -63,6 +65,25 @@ export class LiveView {
     this.ctrl = compileGait(model, gait);
     this.ghost = createState(model);
     this.restart(!(keepCamera && sameShape));
+  }
+
+  /**
+   * The canvas keeps its width in pixels (960) and takes the height of the box the page gives it,
+   * so that a taller window shows a larger view instead of an empty band under the page. The
+   * camera is scaled with the height: the creature keeps its place and its size relative to it.
+   */
+  private followBox(): void {
+    if (typeof ResizeObserver === 'undefined') return;
+    new ResizeObserver(() => {
+      const { clientWidth: w, clientHeight: h } = this.canvas;
+      if (w === 0 || h === 0) return;
+      const height = Math.round(Math.min(VIEW_MAX_HEIGHT_PX, Math.max(VIEW_MIN_HEIGHT_PX, (this.canvas.width * h) / w)));
+      if (height === this.canvas.height) return;
+      const k = height / this.canvas.height;
+      this.canvas.height = height;
+      if (this.camera) { this.camera.scale *= k; this.camera.groundY *= k; }
+      this.render();
+    }).observe(this.canvas);
   }
 
   restart(refit = true): void {
