@@ -158,7 +158,9 @@ class OptimisePanel {
       this.ctx.errors.clear('optimise settings');
       return { s, workers };
     } catch (e) {
-      this.ctx.errors.show('optimise settings', (e as Error).message, this.fieldNamed((e as Error).message) ?? this.el.runRow);
+      const field = this.fieldNamed((e as Error).message);
+      field?.closest('details')?.setAttribute('open', ''); // a folded field is shown with its message
+      this.ctx.errors.show('optimise settings', (e as Error).message, field ?? this.el.runRow);
       return null;
     }
   }
