@@ -16,6 +16,7 @@ export interface CanvasRequests {
   drawRoot(a: Vec2, b: Vec2): void;
   drawChild(parent: string, a: Vec2, b: Vec2): void;
   moveEnd(link: string, b: Vec2): void;
+  moveStart(link: string, w: Vec2): void;
   moveContact(link: string, index: number, w: Vec2): void;
   addContact(link: string, w: Vec2): void;
   setRange(joint: string, end: 'minDeg' | 'maxDeg', deg: number): void;
@@ -32,7 +33,7 @@ const SELECT = '#7a4fb5', FAULT = '#d0021b';
 const ARC_PX = 28; // radius of a selected joint's range arc
 const RANGE_STEP = 5; // degrees: range handles snap to this unless Alt is held
 
-type Press = { kind: 'root' | 'child' | 'end' | 'contact' | 'select' | 'range'; end?: 'minDeg' | 'maxDeg'; link?: string; joint?: string; index?: number; at: Vec2; px: Vec2; now: Vec2; alt: boolean; moved: boolean };
+type Press = { kind: 'root' | 'child' | 'end' | 'start' | 'contact' | 'select' | 'range'; end?: 'minDeg' | 'maxDeg'; link?: string; joint?: string; index?: number; at: Vec2; px: Vec2; now: Vec2; alt: boolean; moved: boolean };
 
 export class BuildCanvas {
   readonly el: HTMLCanvasElement;
@@ -43,6 +44,7 @@ export class BuildCanvas {
   private press: Press | null = null;
   selection: Selection = null;
   fault: string | null = null; // the link an error points at
+  faultJoint: string | null = null; // … and the joint, when it is one
 
   constructor(under: HTMLCanvasElement, private readonly req: CanvasRequests) {
     this.el = document.createElement('canvas');
@@ -146,6 +148,9 @@ export class BuildCanvas {
         const p = this.poses.get(sel)!;
         const tip = toWorld(p, [p.length, 0]);
         if (this.pxDist(tip, w) < HIT_PX) press = { kind: 'end', link: sel, at: [p.x, p.y], px, now: w, alt, moved: false };
+        // The start handle: a drag slides a child's joint along its parent, or moves the root (the whole toy);
+        // a click on it still selects the joint there.
+        else if (this.pxDist([p.x, p.y], w) < HIT_PX) press = { kind: 'start', link: sel, joint: this.hitJoint(w) ?? undefined, at: [p.x, p.y], px, now: w, alt, moved: false };
         const contacts = this.creature!.links.find((l) => l.name === sel)?.contacts ?? [];
         contacts.forEach((cp, i) => { if (!press && this.pxDist(toWorld(p, cp), w) < HIT_PX * 0.8) press = { kind: 'contact', link: sel, index: i, at: w, px, now: w, alt, moved: false }; });
       }
@@ -220,12 +225,21 @@ export class BuildCanvas {
     return alt ? Number(d.toFixed(1)) : Math.round(d / RANGE_STEP) * RANGE_STEP;
   }
 
+  /** Where a dragged start goes: a child's on its parent (1 cm along it, or its ends), the root's on the grid. */
+  private startAt(link: string, w: Vec2, alt: boolean): Vec2 {
+    const j = this.creature?.joints.find((x) => x.child === link);
+    if (!j) return this.snapStart(w, alt);
+    const parent = this.poses.get(j.parent)!;
+    return this.snapStart(w, alt, { name: j.parent, u: Math.min(parent.length, Math.max(0, toLocal(parent, w)[0])) });
+  }
+
   private finish(p: Press, w: Vec2): void {
     if (p.kind === 'range') {
       const d = p.moved ? this.rangeDeg(w, p.end!, p.alt) : null;
       if (d !== null) this.req.setRange(p.link!, p.end!, d);
       return;
     }
+    if (p.kind === 'start' && p.moved) return this.req.moveStart(p.link!, this.startAt(p.link!, w, p.alt));
     const end = this.snapEnd(p.at, w, p.alt);
     if (p.moved && p.kind === 'root') return this.req.drawRoot(p.at, end);
     if (p.moved && p.kind === 'child') return this.req.drawChild(p.link!, p.at, end);
@@ -234,7 +248,7 @@ export class BuildCanvas {
     if (p.moved) return;
     // A click.
     if (p.joint) return this.req.select({ kind: 'joint', name: p.joint });
-    if (p.kind === 'child' || p.kind === 'end') {
+    if (p.kind === 'child' || p.kind === 'end' || p.kind === 'start') {
       const name = p.link!;
       if (this.selectedLink() === name) return this.req.addContact(name, w);
       return this.req.select({ kind: 'link', name });
@@ -288,6 +302,17 @@ export class BuildCanvas {
   private drawMarks(): void {
     const ctx = this.ctx;
     if (this.fault && this.poses.has(this.fault)) this.outline(this.poses.get(this.fault)!, FAULT, 12);
+    const fj = this.faultJoint && this.creature?.joints.find((j) => j.name === this.faultJoint);
+    const fp = fj && this.poses.get(fj.child);
+    if (fp) {
+      ctx.save();
+      ctx.strokeStyle = FAULT;
+      ctx.lineWidth = 3;
+      ctx.beginPath();
+      ctx.arc(this.X(fp.x), this.Y(fp.y), 11, 0, 2 * Math.PI);
+      ctx.stroke();
+      ctx.restore();
+    }
     const s = this.selection;
     const link = this.selectedLink();
     if (link && this.poses.has(link)) {
@@ -300,6 +325,10 @@ export class BuildCanvas {
       ctx.lineWidth = 2;
       ctx.fillRect(this.X(tx) - 5, this.Y(ty) - 5, 10, 10);
       ctx.strokeRect(this.X(tx) - 5, this.Y(ty) - 5, 10, 10);
+      ctx.beginPath(); // the start handle, round
+      ctx.arc(this.X(p.x), this.Y(p.y), 6, 0, 2 * Math.PI);
+      ctx.fill();
+      ctx.stroke();
       const contacts = this.creature!.links.find((l) => l.name === link)?.contacts ?? [];
       contacts.forEach((cp, i) => {
         const [x, y] = toWorld(p, cp);
@@ -321,6 +350,7 @@ export class BuildCanvas {
           if (d !== null) range = pr.end === 'minDeg' ? [d, range[1]] : [range[0], d];
         }
         this.drawArc(p, parent.angle, range);
+        if (j.limits) this.drawLimits(p, parent.angle, j.limits.minDeg, j.limits.maxDeg);
       }
     }
   }
@@ -355,12 +385,26 @@ export class BuildCanvas {
     ctx.restore();
   }
 
+  /** Hard limits: a thin red arc outside the range arc, with a stop mark at each end. */
+  private drawLimits(p: LinkPose, parentAngle: number, min: number, max: number): void {
+    const ctx = this.ctx, r = ARC_PX + 9, x = this.X(p.x), y = this.Y(p.y);
+    const a0 = parentAngle + (min * Math.PI) / 180, a1 = parentAngle + (max * Math.PI) / 180;
+    ctx.save();
+    ctx.strokeStyle = FAULT;
+    ctx.lineWidth = 1.5;
+    ctx.beginPath();
+    ctx.arc(x, y, r, -a1, -a0);
+    for (const a of [a0, a1]) { ctx.moveTo(x + (r - 4) * Math.cos(a), y - (r - 4) * Math.sin(a)); ctx.lineTo(x + (r + 4) * Math.cos(a), y - (r + 4) * Math.sin(a)); }
+    ctx.stroke();
+    ctx.restore();
+  }
+
   private drawPress(): void {
     const p = this.press;
     if (!p || !p.moved || p.kind === 'select') return;
     const ctx = this.ctx;
     const from = p.kind === 'contact' ? p.now : p.at;
-    const to = p.kind === 'contact' ? p.now : this.snapEnd(p.at, p.now, p.alt);
+    const to = p.kind === 'contact' ? p.now : p.kind === 'start' ? this.startAt(p.link!, p.now, p.alt) : this.snapEnd(p.at, p.now, p.alt);
     ctx.save();
     ctx.strokeStyle = SELECT;
     ctx.fillStyle = SELECT;
@@ -374,7 +418,7 @@ export class BuildCanvas {
     const len = Math.hypot(to[0] - from[0], to[1] - from[1]);
     const deg = (Math.atan2(to[1] - from[1], to[0] - from[0]) * 180) / Math.PI;
     ctx.font = '12px system-ui, sans-serif';
-    if (p.kind !== 'contact') ctx.fillText(`${(len * 100).toFixed(1)} cm · ${deg.toFixed(0)}°`, this.X(to[0]) + 8, this.Y(to[1]) - 8);
+    if (p.kind !== 'contact' && p.kind !== 'start') ctx.fillText(`${(len * 100).toFixed(1)} cm · ${deg.toFixed(0)}°`, this.X(to[0]) + 8, this.Y(to[1]) - 8);
     ctx.restore();
   }
 }

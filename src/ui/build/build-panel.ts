@@ -13,8 +13,8 @@ import type { OptimiseSettings } from '../optimise-panel.ts';
 import { entryLabel } from '../shipped.ts';
 import type { AppContext } from '../panels.ts';
 import { BuildCanvas, type Selection } from './build-canvas.ts';
-import { selectionForm, worldForm, type Apply } from './build-form.ts';
-import { addChild, deleteContact, deleteLink, jointDeg, moveEnd, newCreature, putContact, setJoint, type Edit } from './designer.ts';
+import { selectionForm, worldForm, type Apply, type DensityMode } from './build-form.ts';
+import { addChild, deleteContact, deleteLink, densityOf, jointDeg, moveEnd, moveStart, newCreature, putContact, setJoint, type Edit } from './designer.ts';
 import { makeStandTester } from './stand-test.ts';
 
 const STAND_DEBOUNCE_MS = 150;
@@ -43,6 +43,8 @@ export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: Opt
   let blank = false;
   let shownName = store.doc.creature.name; // the creature the build canvas shows (a new one refits)
   let selection: Selection = null;
+  const densityLinks = new Set<string>(); // links whose mass follows their density (UI state)
+  const density: DensityMode = { has: (l) => densityLinks.has(l), set: (l, on) => { if (on) densityLinks.add(l); else densityLinks.delete(l); refresh(); } };
   const canvas = new BuildCanvas(live.canvas, {
     drawRoot: (a, b) => {
       if (!blank) return;
@@ -58,7 +60,9 @@ export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: Opt
       store.edit('new creature', (d) => { d.creature = r.creature; d.gait = fitGait(r.creature, null); });
     },
     drawChild: (parent, a, b) => apply('add link', (c) => addChild(c, parent, a, b), 'new-child'),
-    moveEnd: (link, b: Vec2) => apply(`move ${link}`, (c) => moveEnd(c, link, b)),
+    // In density mode the mass follows the new length at the link's density.
+    moveEnd: (link, b: Vec2) => apply(`move ${link}`, (c) => { const l = c.links.find((x) => x.name === link); return moveEnd(c, link, b, l && densityLinks.has(link) ? densityOf(l) : undefined); }),
+    moveStart: (link, w: Vec2) => apply(`move start of ${link}`, (c) => moveStart(c, link, w)),
     moveContact: (link, i, w) => apply(`move contact of ${link}`, (c) => putContact(c, link, i, w)),
     addContact: (link, w) => apply(`add contact to ${link}`, (c) => putContact(c, link, -1, w), { kind: 'link', name: link }),
     setRange: (joint, end, deg) => apply(`${joint} range`, (c) => setJoint(c, joint, { [end]: deg })),
@@ -89,11 +93,12 @@ export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: Opt
   function showError(e: Extract<Edit, { ok: false }>): void {
     error.textContent = e.error;
     canvas.fault = e.link ?? null;
+    canvas.faultJoint = e.joint ?? null;
     canvas.render();
   }
 
   /** One undo step, or (refused) the error and nothing changed. `after`: the selection it leaves. */
-  function apply(label: string, op: (c: CreatureFile) => Edit, after?: Selection | 'new-child'): void {
+  function apply(label: string, op: (c: CreatureFile) => Edit, after?: Selection | 'new-child', gaitFor?: (before: CreatureFile, g: GaitFile) => GaitFile): void {
     if (blank) return;
     const r = op(store.doc.creature);
     // Refused: the forms go back to the document's values, so a field never shows a number that
@@ -101,12 +106,13 @@ export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: Opt
     if (!r.ok) { refresh(); return showError({ ...r, error: `${r.error} — not applied` }); }
     error.textContent = '';
     canvas.fault = null;
+    canvas.faultJoint = null;
     if (after === 'new-child') selection = null; // as after the root: the next drag can start at its tip
     else if (after !== undefined) selection = after;
     const before = store.doc.creature;
-    store.edit(label, (d) => { d.creature = r.creature; d.gait = holdDrawn(before, r.creature, fitGait(r.creature, d.gait)); });
+    store.edit(label, (d) => { d.creature = r.creature; d.gait = gaitFor ? fitGait(r.creature, gaitFor(before, d.gait)) : holdDrawn(before, r.creature, fitGait(r.creature, d.gait)); });
   }
-  const applyForm: Apply = (label, op, after) => apply(label, op, after);
+  const applyForm: Apply = (label, op, after, gaitFor) => apply(label, op, after, gaitFor);
 
   const runStand = makeStandTester((r, ms) => {
     if (blank) return;
@@ -114,7 +120,7 @@ export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: Opt
     stand.dataset.status = r.stands ? 'stands' : 'falls';
     stand.dataset.ms = ms.toFixed(1);
     stand.title = `2-s trial with the gait's first pose held (${ms.toFixed(0)} ms, in a worker)`;
-    if (!error.textContent) { canvas.fault = r.stands ? null : r.link ?? null; canvas.render(); }
+    if (!error.textContent) { canvas.fault = r.stands ? null : r.link ?? null; canvas.faultJoint = r.stands ? null : r.joint ?? null; canvas.render(); }
   }, STAND_DEBOUNCE_MS);
   function scheduleStand(): void {
     stand.value = 'testing…';
@@ -140,12 +146,12 @@ export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: Opt
     if (s?.kind === 'contact' && !c.links.find((l) => l.name === s.link)?.contacts?.[s.index]) selection = { kind: 'link', name: s.link };
     canvas.selection = selection;
     canvas.show(c, refit);
-    form.replaceChildren(...selectionForm(c, selection, applyForm));
+    form.replaceChildren(...selectionForm(c, selection, applyForm, density));
     world.replaceChildren(worldForm(c, applyForm));
   }
 
   store.subscribe((doc, change) => {
-    if (change !== 'edit') { error.textContent = ''; canvas.fault = null; }
+    if (change !== 'edit') { error.textContent = ''; canvas.fault = null; canvas.faultJoint = null; }
     // Another creature (the menu, a file, a link) gets a fresh view, as the live view does.
     const other = doc.creature.name !== shownName;
     shownName = doc.creature.name;
@@ -178,6 +184,7 @@ export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: Opt
     selection = null;
     error.textContent = '';
     canvas.fault = null;
+    canvas.faultJoint = null;
     refresh();
   });
   exportButton.addEventListener('click', () => download(`${slug(store.doc.creature.name)}.json`, serialiseCreature(store.doc.creature)));

@@ -127,7 +127,7 @@ export function addChild(c: CreatureFile, parent: string, a: Vec2, b: Vec2): Edi
 
 /** Moves link `name`'s far end to world point `b`: its length and initial angle follow; anchors and
  *  contacts along it scale with it, and a joint range widens to take the new angle. */
-export function moveEnd(c: CreatureFile, name: string, b: Vec2): Edit {
+export function moveEnd(c: CreatureFile, name: string, b: Vec2, density?: number): Edit {
   const p = linkPoses(c).get(name);
   if (!p) return fail(`no link named “${name}”`);
   const s = span([p.x, p.y], b);
@@ -136,6 +136,7 @@ export function moveEnd(c: CreatureFile, name: string, b: Vec2): Edit {
   const k = s.length / p.length;
   const link = out.links.find((l) => l.name === name)!;
   link.length = s.length;
+  if (density !== undefined) link.mass = massOfDensity(link, density); // density mode: the mass follows the length
   link.contacts = link.contacts?.map(([x, y]) => [round(x * k), y]);
   if (link.com) link.com = [round(link.com[0] * k), link.com[1]];
   for (const j of out.joints) if (j.parent === name) j.parentAnchor = [round(j.parentAnchor[0] * k), j.parentAnchor[1]];
@@ -151,9 +152,34 @@ export function moveEnd(c: CreatureFile, name: string, b: Vec2): Edit {
   return checked(out);
 }
 
-export interface LinkProps { mass?: number; height?: number | null; fragile?: boolean }
+/** Moves link `name`'s start to world point `w`: a child's joint slides along its parent (projected
+ *  onto the parent's axis, its subtree riding with it at the same angles); the root's start moves
+ *  the whole creature. */
+export function moveStart(c: CreatureFile, name: string, w: Vec2): Edit {
+  const poses = linkPoses(c);
+  if (!poses.has(name)) return fail(`no link named “${name}”`);
+  const out = structuredClone(c);
+  const j = out.joints.find((j) => j.child === name);
+  if (!j) {
+    if (![w[0], w[1]].every(Number.isFinite)) return fail('the start must be a point', { link: name });
+    out.initial.rootPosition = [round(w[0]), round(w[1])];
+    return checked(out);
+  }
+  const parent = poses.get(j.parent)!;
+  j.parentAnchor = [round(Math.min(parent.length, Math.max(0, toLocal(parent, w)[0]))), j.parentAnchor[1]];
+  return checked(out);
+}
 
-/** Sets a link's mass, box height (null: a rod) or fragile flag. */
+/** The mass of a link of `density`: kg/m along a rod, kg/m² over a box's length × height. */
+export const massOfDensity = (link: Pick<LinkSpec, 'length' | 'height'>, density: number): number =>
+  Number((density * link.length * (link.height ?? 1)).toPrecision(6));
+/** A link's density from its mass, in the unit massOfDensity takes. */
+export const densityOf = (link: Pick<LinkSpec, 'length' | 'height' | 'mass'>): number => Number((link.mass / (link.length * (link.height ?? 1))).toPrecision(6));
+
+export interface LinkProps { mass?: number; density?: number; height?: number | null; fragile?: boolean }
+
+/** Sets a link's mass (or its density: the mass follows from it and the shape), box height (null:
+ *  a rod) or fragile flag. */
 export function setLink(c: CreatureFile, name: string, props: LinkProps): Edit {
   const out = structuredClone(c);
   const link = out.links.find((l) => l.name === name);
@@ -161,6 +187,10 @@ export function setLink(c: CreatureFile, name: string, props: LinkProps): Edit {
   if (props.mass !== undefined) link.mass = props.mass;
   if (props.height === null) delete link.height;
   else if (props.height !== undefined) link.height = props.height;
+  if (props.density !== undefined) {
+    if (!(props.density > 0) || !Number.isFinite(props.density)) return fail(`link “${name}”: density must be a number > 0`, { link: name });
+    link.mass = massOfDensity(link, props.density);
+  }
   if (props.fragile !== undefined) { if (props.fragile) link.fragile = true; else delete link.fragile; }
   return checked(out);
 }
@@ -200,7 +230,10 @@ export function deleteContact(c: CreatureFile, name: string, index: number): Edi
   return checked(out);
 }
 
-export interface JointProps { actuated?: boolean; kp?: number; kd?: number; minDeg?: number; maxDeg?: number; maxTorque?: number | null; restDeg?: number }
+/** Hard limits (the file's `limits`): beyond [minDeg, maxDeg] a spring-damper pushes back (the sim's
+ *  defaults 2 N·m/rad, 0.02 N·m·s/rad when stiffness, damping are not given). null: remove them. */
+export interface LimitsProps { minDeg?: number; maxDeg?: number; stiffness?: number | null; damping?: number | null }
+export interface JointProps { actuated?: boolean; kp?: number; kd?: number; minDeg?: number; maxDeg?: number; maxTorque?: number | null; restDeg?: number; limits?: LimitsProps | null }
 
 /** Sets a joint's kind and gains. Actuated → passive keeps kp and kd, rest = the drawn angle; back again, ±45°. */
 export function setJoint(c: CreatureFile, name: string, props: JointProps): Edit {
@@ -223,8 +256,19 @@ export function setJoint(c: CreatureFile, name: string, props: JointProps): Edit
     else if (props.maxTorque !== undefined) j.actuator.maxTorque = props.maxTorque;
   }
   if (j.passive && props.restDeg !== undefined) j.passive.restDeg = props.restDeg;
-  // A passive joint starts at its rest angle unless the pose says otherwise; keep the drawn angle.
+  if (props.limits === null) delete j.limits;
+  else if (props.limits) {
+    const l = props.limits;
+    // Turned on: the motor's range (a spring: ±45° about its rest angle) until the user says otherwise.
+    const lim = j.limits ?? (j.actuator ? { minDeg: j.actuator.minDeg, maxDeg: j.actuator.maxDeg } : { minDeg: roundDeg(j.passive!.restDeg - RANGE_HALF_DEG), maxDeg: roundDeg(j.passive!.restDeg + RANGE_HALF_DEG) });
+    if (l.minDeg !== undefined) lim.minDeg = l.minDeg;
+    if (l.maxDeg !== undefined) lim.maxDeg = l.maxDeg;
+    for (const k of ['stiffness', 'damping'] as const) { if (l[k] === null) delete lim[k]; else if (l[k] !== undefined) lim[k] = l[k]; }
+    j.limits = lim;
+  }
   const r = checked(out);
+  // The file allows a start beyond a hard limit, but the limit's spring would kick it at t = 0.
+  if (r.ok && j.limits && (angle < j.limits.minDeg || angle > j.limits.maxDeg)) return fail(`joint “${name}”: the drawn angle ${angle}° is outside the hard limits [${j.limits.minDeg}, ${j.limits.maxDeg}]`, { joint: name, link: j.child });
   if (!r.ok && j.actuator && /outside the joint's range/.test(r.error)) return fail(`joint “${name}”: the drawn angle ${angle}° is outside the range [${j.actuator.minDeg}, ${j.actuator.maxDeg}]`, { joint: name, link: j.child });
   return r;
 }

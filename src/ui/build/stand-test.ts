@@ -4,18 +4,20 @@
 // named: a fragile link touching, a link end with no contact point sinking through the ground, a
 // root tipping, or the root drifting. A failure says when the gait's first pose is not the drawn one. DOM-free; a 3-link toy takes a few ms.
 import type { CreatureFile, GaitFile } from '../../formats/types.ts';
-import { compile, compileGait, createState, step } from '../../sim/index.ts';
+import { compile, compileGait, createState, JOINT_ACTUATED, JOINT_PASSIVE, step } from '../../sim/index.ts';
 
 export const STAND_SECONDS = 2;
 export const STAND_ROOT_MOVE = 1e-3; // m
 const SINK_DEPTH = 2e-3; // m: a link end this far under the ground has gone through it
 const TIP_DEG = 10; // a link whose world angle turns this far has tipped
+const GIVE_WAY_DEG = 3; // a joint this far from the angle it holds has given way
 const DEG = Math.PI / 180;
 
 export interface StandResult {
   stands: boolean;
   message: string;
   link?: string; // the link that failed first
+  joint?: string; // the joint that gave way, when one did
   rootMove: number; // m, the most the root's origin moved
 }
 
@@ -41,9 +43,16 @@ export function standTest(creature: CreatureFile, gait: GaitFile): StandResult {
     for (let i = 0; i < m.nContact; i++) if (m.contactBody[i] === b) low = Math.min(low, s.contactRy[i]);
     if (y0 + low < -SINK_DEPTH) return fail(`${m.linkNames[b]} starts ${(-(y0 + low) * 1000).toFixed(1)} mm under the ground`, m.linkNames[b], 0);
   }
+  let drop = 0; // m: how far the root went down
+  const giveWay = new Float64Array(m.nBody); // rad: how far each joint has been from what it holds
   for (let k = 1; k < steps; k++) {
     step(m, s, ctrl);
     rootMove = Math.max(rootMove, Math.hypot(s.q[0] - x0, s.q[1] - y0));
+    drop = Math.max(drop, y0 - s.q[1]);
+    for (let b = 1; b < m.nBody; b++) {
+      const held = m.jointType[b] === JOINT_ACTUATED ? s.target[b] : m.jointType[b] === JOINT_PASSIVE ? m.rest[b] : s.q[2 + b];
+      giveWay[b] = Math.max(giveWay[b], Math.abs(s.q[2 + b] - held));
+    }
     const t = s.t.toFixed(2);
     for (let i = 0; i < m.nContact; i++) {
       const b = m.contactBody[i];
@@ -59,12 +68,20 @@ export function standTest(creature: CreatureFile, gait: GaitFile): StandResult {
     if (Math.abs(s.angle[0] - angle0[0]) > TIP_DEG * DEG) return fail(`${m.linkNames[0]} tips over (turns ${TIP_DEG}°) at ${t} s`, m.linkNames[0], rootMove);
   }
   if (!Number.isFinite(rootMove)) return fail('the simulation blew up: try a smaller time step or softer gains', undefined, rootMove);
-  if (rootMove >= STAND_ROOT_MOVE) return fail(`the root ${m.linkNames[0]} moves ${(rootMove * 1000).toFixed(1)} mm in ${STAND_SECONDS} s`, m.linkNames[0], rootMove);
+  if (rootMove >= STAND_ROOT_MOVE) {
+    // The root went down or sideways: name the joint that gave way most, the likely culprit.
+    let worst = 0;
+    for (let b = 1; b < m.nBody; b++) if (giveWay[b] > giveWay[worst]) worst = b;
+    const moved = `the root ${m.linkNames[0]} ${drop >= rootMove / 2 ? 'sinks' : 'moves'} ${(rootMove * 1000).toFixed(1)} mm in ${STAND_SECONDS} s`;
+    if (worst > 0 && giveWay[worst] >= GIVE_WAY_DEG * DEG)
+      return fail(`${moved}: ${m.jointNames[worst]} (${m.linkNames[worst]}) gives way ${(giveWay[worst] / DEG).toFixed(0)}° — stiffen it (kp) or add a contact`, m.linkNames[worst], rootMove, m.jointNames[worst]);
+    return fail(moved, m.linkNames[0], rootMove);
+  }
   return { stands: true, message: `stands: the root moves ${(rootMove * 1000).toFixed(2)} mm in ${STAND_SECONDS} s`, rootMove };
 }
 
-function fail(message: string, link: string | undefined, rootMove: number): StandResult {
-  return { stands: false, message: `falls: ${message}${note}`, link, rootMove };
+function fail(message: string, link: string | undefined, rootMove: number, joint?: string): StandResult {
+  return { stands: false, message: `falls: ${message}${note}`, link, rootMove, ...(joint ? { joint } : {}) };
 }
 
 /** Said after a failure: how far the held pose is from the drawn one (the joints then move). */
