@@ -9,9 +9,9 @@ import { checked, jointDeg, linkPoses, type Edit } from './designer.ts';
 
 const DEG = Math.PI / 180;
 // Sums of angles in degrees carry float dust (29.999999999999996); 10 decimals of a degree move a
-// 1-m lever by under 2e-12 m, 15 significant digits of a position under 1e-15 of it.
+// 1-m lever by under 2e-12 m; positions are kept to 1e-15 m.
 const cleanDeg = (v: number) => Number(v.toFixed(10)) || 0;
-const cleanPos = (v: number) => Number(v.toPrecision(15)) || 0;
+const cleanPos = (v: number) => Number(v.toFixed(15)) || 0;
 const negRange = <T extends { minDeg: number; maxDeg: number }>(r: T): T => ({ ...r, minDeg: -r.maxDeg || 0, maxDeg: -r.minDeg || 0 });
 
 /** The joints from the current root down to link `name` (the ones re-rooting turns round). */

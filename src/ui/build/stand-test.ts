@@ -32,10 +32,15 @@ export function standTest(creature: CreatureFile, gait: GaitFile): StandResult {
   let rootMove = 0;
   step(m, s, ctrl); // kinematics of the start
   const angle0 = Float64Array.from(s.angle);
-  const hasContactAt = (b: number, end: number) => {
-    for (let i = 0; i < m.nContact; i++) if (m.contactBody[i] === b && Math.abs(m.contactX[i] - end) < 1e-9) return true;
+  // A link end is held by a contact at that point of any link (a knee: the thigh's tip contact holds
+  // the shin's start), found at the start; a joint keeps the two together.
+  const held = (b: number, end: number) => {
+    const x = s.ox[b] + s.cosA[b] * end, y = s.oy[b] + s.sinA[b] * end;
+    for (let i = 0; i < m.nContact; i++) if (Math.hypot(s.contactRx[i] - x, s.contactRy[i] - y) < 1e-6) return true;
     return false;
   };
+  const hasContact = Array.from({ length: m.nBody }, (_, b) => [held(b, 0), held(b, m.length[b])]);
+  const hasContactAt = (b: number, end: number) => hasContact[b][end === 0 ? 0 : 1];
   // Drawn into the ground: said as such, not as the jump the ground's spring then gives it.
   for (let b = 0; b < m.nBody; b++) {
     let low = Infinity;
@@ -45,6 +50,14 @@ export function standTest(creature: CreatureFile, gait: GaitFile): StandResult {
   }
   let drop = 0; // m: how far the root went down
   const giveWay = new Float64Array(m.nBody); // rad: how far each joint has been from what it holds
+  /** The root went down, sideways or over: the joint that gave way most is the likely culprit. */
+  const failWith = (what: string): StandResult => {
+    let worst = 0;
+    for (let b = 1; b < m.nBody; b++) if (giveWay[b] > giveWay[worst]) worst = b;
+    if (worst > 0 && giveWay[worst] >= GIVE_WAY_DEG * DEG)
+      return fail(`${what}: ${m.jointNames[worst]} (${m.linkNames[worst]}) gives way ${(giveWay[worst] / DEG).toFixed(0)}° — stiffen it (kp) or add a contact`, m.linkNames[worst], rootMove, m.jointNames[worst]);
+    return fail(what, m.linkNames[0], rootMove);
+  };
   for (let k = 1; k < steps; k++) {
     step(m, s, ctrl);
     rootMove = Math.max(rootMove, Math.hypot(s.q[0] - x0, s.q[1] - y0));
@@ -65,18 +78,10 @@ export function standTest(creature: CreatureFile, gait: GaitFile): StandResult {
       }
     }
     // Only the root tips: the other links are meant to move to the held pose.
-    if (Math.abs(s.angle[0] - angle0[0]) > TIP_DEG * DEG) return fail(`${m.linkNames[0]} tips over (turns ${TIP_DEG}°) at ${t} s`, m.linkNames[0], rootMove);
+    if (Math.abs(s.angle[0] - angle0[0]) > TIP_DEG * DEG) return failWith(`${m.linkNames[0]} tips over (turns ${TIP_DEG}°) at ${t} s`);
   }
   if (!Number.isFinite(rootMove)) return fail('the simulation blew up: try a smaller time step or softer gains', undefined, rootMove);
-  if (rootMove >= STAND_ROOT_MOVE) {
-    // The root went down or sideways: name the joint that gave way most, the likely culprit.
-    let worst = 0;
-    for (let b = 1; b < m.nBody; b++) if (giveWay[b] > giveWay[worst]) worst = b;
-    const moved = `the root ${m.linkNames[0]} ${drop >= rootMove / 2 ? 'sinks' : 'moves'} ${(rootMove * 1000).toFixed(1)} mm in ${STAND_SECONDS} s`;
-    if (worst > 0 && giveWay[worst] >= GIVE_WAY_DEG * DEG)
-      return fail(`${moved}: ${m.jointNames[worst]} (${m.linkNames[worst]}) gives way ${(giveWay[worst] / DEG).toFixed(0)}° — stiffen it (kp) or add a contact`, m.linkNames[worst], rootMove, m.jointNames[worst]);
-    return fail(moved, m.linkNames[0], rootMove);
-  }
+  if (rootMove >= STAND_ROOT_MOVE) return failWith(`the root ${m.linkNames[0]} ${drop >= rootMove / 2 ? 'sinks' : 'moves'} ${(rootMove * 1000).toFixed(1)} mm in ${STAND_SECONDS} s`);
   return { stands: true, message: `stands: the root moves ${(rootMove * 1000).toFixed(2)} mm in ${STAND_SECONDS} s`, rootMove };
 }
 
