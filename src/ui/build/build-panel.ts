@@ -144,6 +144,7 @@ export function initBuildPanel(root: HTMLElement, ctx: AppContext, settings: Opt
     const s = selection;
     if (s && (s.kind === 'joint' ? !c.joints.some((j) => j.name === s.name) : !c.links.some((l) => l.name === (s.kind === 'link' ? s.name : s.link)))) selection = null;
     if (s?.kind === 'contact' && !c.links.find((l) => l.name === s.link)?.contacts?.[s.index]) selection = { kind: 'link', name: s.link };
+    for (const l of densityLinks) if (!c.links.some((x) => x.name === l)) densityLinks.delete(l); // a later link of that name starts by mass
     canvas.selection = selection;
     canvas.show(c, refit);
     form.replaceChildren(...selectionForm(c, selection, applyForm, density));
