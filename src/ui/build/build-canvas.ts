@@ -9,6 +9,7 @@ import type { CreatureFile, Vec2 } from '../../formats/types.ts';
 import { compile, createState, updateKinematics } from '../../sim/index.ts';
 import { drawScene, fitCamera, type Camera } from '../render-creature.ts';
 import { linkPoses, toLocal, toWorld, type LinkPose } from './designer.ts';
+import { ARC_PX, drawLimitArc, drawRangeArc, FAULT, SELECT } from './joint-marks.ts';
 
 export type Selection = { kind: 'link'; name: string } | { kind: 'joint'; name: string } | { kind: 'contact'; link: string; index: number } | null;
 
@@ -29,8 +30,6 @@ const ANGLE_STEP = 15; // degrees
 const HIT_PX = 10; // px: a press this close to a link, joint or handle takes it
 const CLICK_PX = 5; // px: a press that moves less is a click
 const BLANK_SCALE = 2000; // px/m of a blank page: 48 cm across a 960-px canvas
-const SELECT = '#7a4fb5', FAULT = '#d0021b';
-const ARC_PX = 28; // radius of a selected joint's range arc
 const RANGE_STEP = 5; // degrees: range handles snap to this unless Alt is held
 
 type Press = { kind: 'root' | 'child' | 'end' | 'start' | 'contact' | 'select' | 'range'; end?: 'minDeg' | 'maxDeg'; link?: string; joint?: string; index?: number; at: Vec2; px: Vec2; now: Vec2; alt: boolean; moved: boolean };
@@ -349,54 +348,10 @@ export class BuildCanvas {
           const d = this.rangeDeg(pr.now, pr.end!, pr.alt);
           if (d !== null) range = pr.end === 'minDeg' ? [d, range[1]] : [range[0], d];
         }
-        this.drawArc(p, parent.angle, range);
-        if (j.limits) this.drawLimits(p, parent.angle, j.limits.minDeg, j.limits.maxDeg);
+        drawRangeArc(this.ctx, this.X(p.x), this.Y(p.y), parent.angle, range);
+        if (j.limits) drawLimitArc(this.ctx, this.X(p.x), this.Y(p.y), parent.angle, j.limits.minDeg, j.limits.maxDeg);
       }
     }
-  }
-
-  /** The joint's range drawn as an arc about it, from the parent's direction. */
-  private drawArc(p: LinkPose, parentAngle: number, range: [number, number] | null): void {
-    const ctx = this.ctx, r = ARC_PX, x = this.X(p.x), y = this.Y(p.y);
-    ctx.save();
-    ctx.strokeStyle = SELECT;
-    ctx.lineWidth = 3;
-    ctx.beginPath();
-    if (range) {
-      const a0 = parentAngle + (range[0] * Math.PI) / 180, a1 = parentAngle + (range[1] * Math.PI) / 180;
-      ctx.arc(x, y, r, -a1, -a0); // canvas y points down: angles flip
-      ctx.stroke();
-      // The two handles (min hollow, max filled) and the range in degrees.
-      ctx.fillStyle = SELECT;
-      ctx.font = '12px system-ui, sans-serif';
-      for (const [a, filled, deg] of [[a0, false, range[0]], [a1, true, range[1]]] as const) {
-        const hx = x + r * Math.cos(a), hy = y - r * Math.sin(a);
-        ctx.beginPath();
-        ctx.arc(hx, hy, 5, 0, 2 * Math.PI);
-        if (filled) ctx.fill();
-        else { ctx.fillStyle = '#fff'; ctx.fill(); ctx.fillStyle = SELECT; }
-        ctx.stroke();
-        ctx.fillText(`${deg}°`, x + (r + 12) * Math.cos(a) - 10, y - (r + 12) * Math.sin(a) + 4);
-      }
-    }
-    ctx.beginPath();
-    ctx.arc(x, y, 8, 0, 2 * Math.PI);
-    ctx.stroke();
-    ctx.restore();
-  }
-
-  /** Hard limits: a thin red arc outside the range arc, with a stop mark at each end. */
-  private drawLimits(p: LinkPose, parentAngle: number, min: number, max: number): void {
-    const ctx = this.ctx, r = ARC_PX + 9, x = this.X(p.x), y = this.Y(p.y);
-    const a0 = parentAngle + (min * Math.PI) / 180, a1 = parentAngle + (max * Math.PI) / 180;
-    ctx.save();
-    ctx.strokeStyle = FAULT;
-    ctx.lineWidth = 1.5;
-    ctx.beginPath();
-    ctx.arc(x, y, r, -a1, -a0);
-    for (const a of [a0, a1]) { ctx.moveTo(x + (r - 4) * Math.cos(a), y - (r - 4) * Math.sin(a)); ctx.lineTo(x + (r + 4) * Math.cos(a), y - (r + 4) * Math.sin(a)); }
-    ctx.stroke();
-    ctx.restore();
   }
 
   private drawPress(): void {
