@@ -9,6 +9,7 @@ import type { CreatureFile, Vec2 } from '../../formats/types.ts';
 import { compile, createState, updateKinematics } from '../../sim/index.ts';
 import { drawScene, fitCamera, type Camera } from '../view/render-creature.ts';
 import { linkPoses, toLocal, toWorld, type LinkPose } from './designer.ts';
+import { ARC_PX, drawLimitArc, drawRangeArc, FAULT, SELECT } from './joint-marks.ts';
 
 export type Selection = { kind: 'link'; name: string } | { kind: 'joint'; name: string } | { kind: 'contact'; link: string; index: number } | null;
 
@@ -16,6 +17,7 @@ export interface CanvasRequests {
   drawRoot(a: Vec2, b: Vec2): void;
   drawChild(parent: string, a: Vec2, b: Vec2): void;
   moveEnd(link: string, b: Vec2): void;
+  moveStart(link: string, w: Vec2): void;
   moveContact(link: string, index: number, w: Vec2): void;
   addContact(link: string, w: Vec2): void;
   setRange(joint: string, end: 'minDeg' | 'maxDeg', deg: number): void;
@@ -28,11 +30,9 @@ const ANGLE_STEP = 15; // degrees
 const HIT_PX = 10; // px: a press this close to a link, joint or handle takes it
 const CLICK_PX = 5; // px: a press that moves less is a click
 const BLANK_SCALE = 2000; // px/m of a blank page: 48 cm across a 960-px canvas
-const SELECT = '#7a4fb5', FAULT = '#d0021b';
-const ARC_PX = 28; // radius of a selected joint's range arc
 const RANGE_STEP = 5; // degrees: range handles snap to this unless Alt is held
 
-type Press = { kind: 'root' | 'child' | 'end' | 'contact' | 'select' | 'range'; end?: 'minDeg' | 'maxDeg'; link?: string; joint?: string; index?: number; at: Vec2; px: Vec2; now: Vec2; alt: boolean; moved: boolean };
+type Press = { kind: 'root' | 'child' | 'end' | 'start' | 'contact' | 'select' | 'range'; end?: 'minDeg' | 'maxDeg'; link?: string; joint?: string; index?: number; at: Vec2; px: Vec2; now: Vec2; alt: boolean; moved: boolean };
 
 export class BuildCanvas {
   readonly el: HTMLCanvasElement;
@@ -43,6 +43,7 @@ export class BuildCanvas {
   private press: Press | null = null;
   selection: Selection = null;
   fault: string | null = null; // the link an error points at
+  faultJoint: string | null = null; // … and the joint, when it is one
 
   constructor(under: HTMLCanvasElement, private readonly req: CanvasRequests) {
     this.el = document.createElement('canvas');
@@ -146,6 +147,9 @@ export class BuildCanvas {
         const p = this.poses.get(sel)!;
         const tip = toWorld(p, [p.length, 0]);
         if (this.pxDist(tip, w) < HIT_PX) press = { kind: 'end', link: sel, at: [p.x, p.y], px, now: w, alt, moved: false };
+        // The start handle: a drag slides a child's joint along its parent, or moves the root (the whole toy);
+        // a click on it still selects the joint there.
+        else if (this.pxDist([p.x, p.y], w) < HIT_PX) press = { kind: 'start', link: sel, joint: this.hitJoint(w) ?? undefined, at: [p.x, p.y], px, now: w, alt, moved: false };
         const contacts = this.creature!.links.find((l) => l.name === sel)?.contacts ?? [];
         contacts.forEach((cp, i) => { if (!press && this.pxDist(toWorld(p, cp), w) < HIT_PX * 0.8) press = { kind: 'contact', link: sel, index: i, at: w, px, now: w, alt, moved: false }; });
       }
@@ -220,12 +224,21 @@ export class BuildCanvas {
     return alt ? Number(d.toFixed(1)) : Math.round(d / RANGE_STEP) * RANGE_STEP;
   }
 
+  /** Where a dragged start goes: a child's on its parent (1 cm along it, or its ends), the root's on the grid. */
+  private startAt(link: string, w: Vec2, alt: boolean): Vec2 {
+    const j = this.creature?.joints.find((x) => x.child === link);
+    if (!j) return this.snapStart(w, alt);
+    const parent = this.poses.get(j.parent)!;
+    return this.snapStart(w, alt, { name: j.parent, u: Math.min(parent.length, Math.max(0, toLocal(parent, w)[0])) });
+  }
+
   private finish(p: Press, w: Vec2): void {
     if (p.kind === 'range') {
       const d = p.moved ? this.rangeDeg(w, p.end!, p.alt) : null;
       if (d !== null) this.req.setRange(p.link!, p.end!, d);
       return;
     }
+    if (p.kind === 'start' && p.moved) return this.req.moveStart(p.link!, this.startAt(p.link!, w, p.alt));
     const end = this.snapEnd(p.at, w, p.alt);
     if (p.moved && p.kind === 'root') return this.req.drawRoot(p.at, end);
     if (p.moved && p.kind === 'child') return this.req.drawChild(p.link!, p.at, end);
@@ -234,7 +247,7 @@ export class BuildCanvas {
     if (p.moved) return;
     // A click.
     if (p.joint) return this.req.select({ kind: 'joint', name: p.joint });
-    if (p.kind === 'child' || p.kind === 'end') {
+    if (p.kind === 'child' || p.kind === 'end' || p.kind === 'start') {
       const name = p.link!;
       if (this.selectedLink() === name) return this.req.addContact(name, w);
       return this.req.select({ kind: 'link', name });
@@ -288,6 +301,17 @@ export class BuildCanvas {
   private drawMarks(): void {
     const ctx = this.ctx;
     if (this.fault && this.poses.has(this.fault)) this.outline(this.poses.get(this.fault)!, FAULT, 12);
+    const fj = this.faultJoint && this.creature?.joints.find((j) => j.name === this.faultJoint);
+    const fp = fj && this.poses.get(fj.child);
+    if (fp) {
+      ctx.save();
+      ctx.strokeStyle = FAULT;
+      ctx.lineWidth = 3;
+      ctx.beginPath();
+      ctx.arc(this.X(fp.x), this.Y(fp.y), 11, 0, 2 * Math.PI);
+      ctx.stroke();
+      ctx.restore();
+    }
     const s = this.selection;
     const link = this.selectedLink();
     if (link && this.poses.has(link)) {
@@ -300,6 +324,10 @@ export class BuildCanvas {
       ctx.lineWidth = 2;
       ctx.fillRect(this.X(tx) - 5, this.Y(ty) - 5, 10, 10);
       ctx.strokeRect(this.X(tx) - 5, this.Y(ty) - 5, 10, 10);
+      ctx.beginPath(); // the start handle, round
+      ctx.arc(this.X(p.x), this.Y(p.y), 6, 0, 2 * Math.PI);
+      ctx.fill();
+      ctx.stroke();
       const contacts = this.creature!.links.find((l) => l.name === link)?.contacts ?? [];
       contacts.forEach((cp, i) => {
         const [x, y] = toWorld(p, cp);
@@ -320,39 +348,10 @@ export class BuildCanvas {
           const d = this.rangeDeg(pr.now, pr.end!, pr.alt);
           if (d !== null) range = pr.end === 'minDeg' ? [d, range[1]] : [range[0], d];
         }
-        this.drawArc(p, parent.angle, range);
+        drawRangeArc(this.ctx, this.X(p.x), this.Y(p.y), parent.angle, range);
+        if (j.limits) drawLimitArc(this.ctx, this.X(p.x), this.Y(p.y), parent.angle, j.limits.minDeg, j.limits.maxDeg);
       }
     }
-  }
-
-  /** The joint's range drawn as an arc about it, from the parent's direction. */
-  private drawArc(p: LinkPose, parentAngle: number, range: [number, number] | null): void {
-    const ctx = this.ctx, r = ARC_PX, x = this.X(p.x), y = this.Y(p.y);
-    ctx.save();
-    ctx.strokeStyle = SELECT;
-    ctx.lineWidth = 3;
-    ctx.beginPath();
-    if (range) {
-      const a0 = parentAngle + (range[0] * Math.PI) / 180, a1 = parentAngle + (range[1] * Math.PI) / 180;
-      ctx.arc(x, y, r, -a1, -a0); // canvas y points down: angles flip
-      ctx.stroke();
-      // The two handles (min hollow, max filled) and the range in degrees.
-      ctx.fillStyle = SELECT;
-      ctx.font = '12px system-ui, sans-serif';
-      for (const [a, filled, deg] of [[a0, false, range[0]], [a1, true, range[1]]] as const) {
-        const hx = x + r * Math.cos(a), hy = y - r * Math.sin(a);
-        ctx.beginPath();
-        ctx.arc(hx, hy, 5, 0, 2 * Math.PI);
-        if (filled) ctx.fill();
-        else { ctx.fillStyle = '#fff'; ctx.fill(); ctx.fillStyle = SELECT; }
-        ctx.stroke();
-        ctx.fillText(`${deg}°`, x + (r + 12) * Math.cos(a) - 10, y - (r + 12) * Math.sin(a) + 4);
-      }
-    }
-    ctx.beginPath();
-    ctx.arc(x, y, 8, 0, 2 * Math.PI);
-    ctx.stroke();
-    ctx.restore();
   }
 
   private drawPress(): void {
@@ -360,7 +359,7 @@ export class BuildCanvas {
     if (!p || !p.moved || p.kind === 'select') return;
     const ctx = this.ctx;
     const from = p.kind === 'contact' ? p.now : p.at;
-    const to = p.kind === 'contact' ? p.now : this.snapEnd(p.at, p.now, p.alt);
+    const to = p.kind === 'contact' ? p.now : p.kind === 'start' ? this.startAt(p.link!, p.now, p.alt) : this.snapEnd(p.at, p.now, p.alt);
     ctx.save();
     ctx.strokeStyle = SELECT;
     ctx.fillStyle = SELECT;
@@ -374,7 +373,7 @@ export class BuildCanvas {
     const len = Math.hypot(to[0] - from[0], to[1] - from[1]);
     const deg = (Math.atan2(to[1] - from[1], to[0] - from[0]) * 180) / Math.PI;
     ctx.font = '12px system-ui, sans-serif';
-    if (p.kind !== 'contact') ctx.fillText(`${(len * 100).toFixed(1)} cm · ${deg.toFixed(0)}°`, this.X(to[0]) + 8, this.Y(to[1]) - 8);
+    if (p.kind !== 'contact' && p.kind !== 'start') ctx.fillText(`${(len * 100).toFixed(1)} cm · ${deg.toFixed(0)}°`, this.X(to[0]) + 8, this.Y(to[1]) - 8);
     ctx.restore();
   }
 }
