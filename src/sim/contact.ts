@@ -31,11 +31,14 @@
 import type { Model } from './model.ts';
 import type { State } from './state.ts';
 
-export const CONTACT_OFF = 0; // above the ground line
-export const CONTACT_FREE = 1; // below it, but spring + damper would pull: no force
-export const CONTACT_STICK = 2; // implicit normal and tangential dampers
-export const CONTACT_SLIP = 3; // implicit normal damper, friction μ·(explicit normal)
-export const CONTACT_FROZEN = 4; // a constant force (±μ·fn, fn) fixed by an earlier solve
+// The step uses private copies of the exported codes: an exported (or imported) binding lives in a
+// cell that optimised code loads and checks on every use, a private const is folded to its value.
+const OFF = 0, FREE = 1, STICK = 2, SLIP = 3, FROZEN = 4;
+export const CONTACT_OFF = OFF; // above the ground line
+export const CONTACT_FREE = FREE; // below it, but spring + damper would pull: no force
+export const CONTACT_STICK = STICK; // implicit normal and tangential dampers
+export const CONTACT_SLIP = SLIP; // implicit normal damper, friction μ·(explicit normal)
+export const CONTACT_FROZEN = FROZEN; // a constant force (±μ·fn, fn) fixed by an earlier solve
 
 /** Stage 1: contact points, modes, explicit forces and implicit coefficients (dt·d) for this step. */
 export function updateContacts(m: Model, s: State, dt: number): void {
@@ -58,7 +61,7 @@ export function updateContacts(m: Model, s: State, dt: number): void {
     const y = y0 + ry;
     if (y >= 0) {
       on[i] = 0;
-      mode[i] = CONTACT_OFF;
+      mode[i] = OFF;
       fxs[i] = 0;
       fys[i] = 0;
       continue;
@@ -75,7 +78,7 @@ export function updateContacts(m: Model, s: State, dt: number): void {
     const fn = -k * y - d * vy;
     if (fn <= 0) {
       // The damper lets go, and the anchor with it: an unloaded point keeps no tangential spring.
-      mode[i] = CONTACT_FREE;
+      mode[i] = FREE;
       anchor[i] = x;
       fxs[i] = 0;
       fys[i] = 0;
@@ -86,20 +89,21 @@ export function updateContacts(m: Model, s: State, dt: number): void {
     ey[i] = fn;
     cn[i] = cN;
     if (ft > cap || ft < -cap) {
-      mode[i] = CONTACT_SLIP;
+      mode[i] = SLIP;
       ex[i] = ft > 0 ? cap : -cap;
       ct[i] = 0;
     } else {
-      mode[i] = CONTACT_STICK;
+      mode[i] = STICK;
       ex[i] = ft;
       ct[i] = cT;
     }
   }
 }
 
-export const RESOLVED = 0; // every force final
-export const RESOLVE_ROOT = 1; // only the root's contacts changed: dynamics.accelerations suffices
-export const RESOLVE_ALL = 2; // solve the dynamics again (forwardDynamics)
+const DONE = 0, ROOT = 1, ALL = 2; // private copies, as above
+export const RESOLVED = DONE; // every force final
+export const RESOLVE_ROOT = ROOT; // only the root's contacts changed: dynamics.accelerations suffices
+export const RESOLVE_ALL = ALL; // solve the dynamics again (forwardDynamics)
 
 /**
  * Stage 3, after a forward-dynamics solve: the forces actually applied, written into contactFx/Fy.
@@ -112,34 +116,34 @@ export function resolveContacts(m: Model, s: State): number {
   const a = s.a, cBody = m.contactBody, rxs = s.contactRx, rys = s.contactRy;
   const mode = s.contactMode, ex = s.contactEx, ey = s.contactEy, ct = s.contactCt, cn = s.contactCn;
   const fxs = s.contactFx, fys = s.contactFy;
-  let again = RESOLVED, slipping = false;
+  let again = DONE, slipping = false;
   for (let i = 0; i < nc; i++) {
     const md = mode[i];
-    if (md < CONTACT_STICK) continue; // OFF, FREE: no force (contactFx/Fy set to 0 in updateContacts)
+    if (md < STICK) continue; // OFF, FREE: no force (contactFx/Fy set to 0 in updateContacts)
     let fx = ex[i], fy = ey[i];
-    if (md !== CONTACT_FROZEN) {
+    if (md !== FROZEN) {
       const b = cBody[i], t = 3 * b, a0 = a[t];
       const rx = rxs[i], ry = rys[i];
       fy -= cn[i] * (rx * a0 + a[t + 2]);
-      if (md === CONTACT_STICK) fx -= ct[i] * (a[t + 1] - ry * a0);
+      if (md === STICK) fx -= ct[i] * (a[t + 1] - ry * a0);
       const cap = mu * fy;
-      if (fy < 0 || (md === CONTACT_SLIP ? fy !== ey[i] : fx > cap || fx < -cap)) {
+      if (fy < 0 || (md === SLIP ? fy !== ey[i] : fx > cap || fx < -cap)) {
         // fy < 0: the implicit damper would pull, so this point carries nothing (FREE). Otherwise
         // it slips: the friction is exactly μ·fn (sign of the would-be stick force or of the
         // guess), with fn from this solve, both now constant (FROZEN).
         let nx = 0, ny = 0;
         if (fy < 0) {
-          mode[i] = CONTACT_FREE;
+          mode[i] = FREE;
           s.contactAnchor[i] = s.q[0] + rx;
         } else {
           nx = fx > 0 ? cap : -cap;
           ny = fy;
-          mode[i] = CONTACT_FROZEN;
+          mode[i] = FROZEN;
         }
-        if (b === 0 && again !== RESOLVE_ALL) {
+        if (b === 0 && again !== ALL) {
           patchRoot(s, rx, ry, nx - ex[i], ny - ey[i], -ct[i], -cn[i]);
-          again = RESOLVE_ROOT;
-        } else again = RESOLVE_ALL;
+          again = ROOT;
+        } else again = ALL;
         ex[i] = nx;
         ey[i] = ny;
         ct[i] = 0;
@@ -148,11 +152,11 @@ export function resolveContacts(m: Model, s: State): number {
         fy = ny;
       }
     }
-    if (mode[i] >= CONTACT_SLIP) slipping = true;
+    if (mode[i] >= SLIP) slipping = true;
     fxs[i] = fx;
     fys[i] = fy;
   }
-  if (again === RESOLVED && slipping) moveAnchors(m, s);
+  if (again === DONE && slipping) moveAnchors(m, s);
   return again;
 }
 
@@ -180,7 +184,7 @@ function moveAnchors(m: Model, s: State): void {
   const nc = m.nContact, kt = m.groundKt;
   const mode = s.contactMode, rxs = s.contactRx, anchor = s.contactAnchor, fxs = s.contactFx, x0 = s.q[0];
   for (let i = 0; i < nc; i++) {
-    if (mode[i] !== CONTACT_FROZEN && mode[i] !== CONTACT_SLIP) continue;
+    if (mode[i] !== FROZEN && mode[i] !== SLIP) continue;
     const x = x0 + rxs[i];
     const ft = fxs[i];
     let fs = -kt * (x - anchor[i]);

@@ -9,6 +9,7 @@ import type { Model } from './model.ts';
 import type { State } from './state.ts';
 
 const DEG = Math.PI / 180;
+const MAX_ENTERED = MAX_STATES_PER_STEP; // a private copy: an imported binding is loaded from its cell and checked at every use
 
 export interface Controller {
   readonly nState: number;
@@ -22,9 +23,10 @@ export interface Controller {
   readonly eventCount: Int32Array; // (nState) contacts watched (a link's contacts are consecutive)
 }
 
-export const EVENT_NONE = 0;
-export const EVENT_TOUCHDOWN = 1;
-export const EVENT_LIFTOFF = 2;
+const NONE = 0, TOUCHDOWN = 1, LIFTOFF = 2; // private copies for the step, as MAX_ENTERED
+export const EVENT_NONE = NONE;
+export const EVENT_TOUCHDOWN = TOUCHDOWN;
+export const EVENT_LIFTOFF = LIFTOFF;
 
 /** Builds a controller from pose angles in radians (model.actNames order), durations and, per
  *  state, the event that ends it (null or absent: timed). Throws on an event naming a link or
@@ -128,7 +130,7 @@ export function advanceController(s: State, ctrl: Controller, dt: number): void 
   // in a validated gait) would otherwise spin here for ever; the trial sees ctrlOverrun and fails.
   let entered = 0;
   while (t >= ctrl.durations[k] - dt * 1e-6) {
-    if (++entered > MAX_STATES_PER_STEP) {
+    if (++entered > MAX_ENTERED) {
       s.ctrlOverrun++;
       t = 0;
       break;
@@ -153,10 +155,10 @@ function eventEdge(s: State, ctrl: Controller): boolean {
   const k = s.ctrlIndex;
   const kind = ctrl.eventKind[k];
   let fired = false;
-  if (kind !== EVENT_NONE && s.contactPrevStep === s.steps - 1) {
+  if (kind !== NONE && s.contactPrevStep === s.steps - 1) {
     const end = ctrl.eventFirst[k] + ctrl.eventCount[k];
     for (let i = ctrl.eventFirst[k]; i < end; i++) {
-      if (kind === EVENT_TOUCHDOWN ? prev[i] === 0 && on[i] === 1 : prev[i] === 1 && on[i] === 0) { fired = true; break; }
+      if (kind === TOUCHDOWN ? prev[i] === 0 && on[i] === 1 : prev[i] === 1 && on[i] === 0) { fired = true; break; }
     }
   }
   prev.set(on);

@@ -15,6 +15,8 @@
 // so its spatial acceleration solves IA₀·a₀ = −pA₀, and the classical acceleration of its origin
 // is a₀ + ω ẑ × v (the spatial acceleration at a fixed point is not a point's acceleration).
 import { RESOLVE_ALL, resolveContacts } from './contact.ts';
+
+const ALL = RESOLVE_ALL; // a private copy: an imported binding is loaded from its cell and checked at every use
 import type { Model } from './model.ts';
 import type { State } from './state.ts';
 
@@ -155,7 +157,7 @@ export function accelerations(m: Model, s: State): void {
  */
 export function settleContacts(m: Model, s: State): void {
   for (let r = resolveContacts(m, s); r !== 0; r = resolveContacts(m, s)) {
-    if (r === RESOLVE_ALL) forwardDynamics(m, s);
+    if (r === ALL) forwardDynamics(m, s);
     else accelerations(m, s);
   }
 }

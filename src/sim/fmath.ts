@@ -99,6 +99,30 @@ export function sincos(x: number, out: Float64Array): void {
   out[1] = n === 0 ? c : n === 1 ? -s : n === 2 ? -c : s;
 }
 
+/** sincos(x) written straight into sinOut[i] and cosOut[i] (the kinematics' arrays): the same bits,
+ *  without a scratch pair stored and read back. */
+export function sincosAt(x: number, sinOut: Float64Array, cosOut: Float64Array, i: number): void {
+  let hi = x, lo = 0, n = 0;
+  if (!(x <= PIO4 && x >= -PIO4)) {
+    if (!(x < REDUCE_LIMIT && x > -REDUCE_LIMIT)) {
+      sinOut[i] = sin(x);
+      cosOut[i] = cos(x);
+      return;
+    }
+    const fn = Math.round(x * INV_PIO2);
+    const t = x - fn * PIO2_1;
+    let w = fn * PIO2_2;
+    const r = t - w;
+    w = fn * PIO2_2T - ((t - r) - w);
+    hi = r - w;
+    lo = (r - hi) - w;
+    n = fn & 3;
+  }
+  const s = kSin(hi, lo), c = kCos(hi, lo);
+  sinOut[i] = n === 0 ? s : n === 1 ? c : n === 2 ? -s : -c;
+  cosOut[i] = n === 0 ? c : n === 1 ? -s : n === 2 ? -c : s;
+}
+
 // ---- exp -------------------------------------------------------------------------------------
 const LN2_HI = 6.93147180369123816490e-1, LN2_LO = 1.90821492927058770002e-10, INV_LN2 = 1.44269504088896338700e0;
 const P1 = 1.66666666666666019037e-1, P2 = -2.77777777770155933842e-3, P3 = 6.61375632143793436117e-5;

@@ -17,6 +17,9 @@
 import { JOINT_ACTUATED, JOINT_PASSIVE, type Model } from './model.ts';
 import type { State } from './state.ts';
 
+// Private copies: an imported binding is loaded from its cell and checked at every use.
+const ACTUATED = JOINT_ACTUATED, PASSIVE = JOINT_PASSIVE;
+
 export function updateJointTorques(m: Model, s: State, dt: number): void {
   const n = m.nBody;
   const q = s.q, qd = s.qd, tauExp = s.tauExp, cImpl = s.cImpl, target = s.target;
@@ -26,8 +29,8 @@ export function updateJointTorques(m: Model, s: State, dt: number): void {
     const type = jointType[b];
     const kp = kps[b], kd = kds[b];
     let e = 0;
-    if (type === JOINT_ACTUATED) e = target[b] - th;
-    else if (type === JOINT_PASSIVE) e = rest[b] - th;
+    if (type === ACTUATED) e = target[b] - th;
+    else if (type === PASSIVE) e = rest[b] - th;
     let tau = kp * e - kd * w;
     let c = dt * kd;
     const maxT = maxTorque[b];

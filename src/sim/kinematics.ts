@@ -3,7 +3,7 @@
 // this instant; world coordinates are q[0] + x, q[1] + y. Keeping the numbers small (a creature
 // spans centimetres while it may run metres) keeps the inertias about O well conditioned; a fixed
 // world origin would cancel digits in m·|c|² against a link's own tiny inertia.
-import { sincos } from './fmath.ts';
+import { sincosAt } from './fmath.ts';
 import type { Model } from './model.ts';
 import type { State } from './state.ts';
 
@@ -16,7 +16,6 @@ export function updateKinematics(m: Model, s: State): void {
 
   // One loop and one call of sincos for all bodies (the root's formulas kept apart in branches):
   // a second inlined copy of sincos left the optimiser no budget to inline its kernels.
-  const sc = s.sincos;
   for (let b = 0; b < n; b++) {
     const p = parent[b];
     let angle = q[2], jx = 0, jy = 0;
@@ -28,11 +27,9 @@ export function updateKinematics(m: Model, s: State): void {
       angle = ang[p] + q[2 + b];
     }
     // Portable trigonometry, not Math.*: the browser and Node must agree to the bit (fmath.ts).
-    sincos(angle, sc);
-    const cs = sc[1], sn = sc[0];
+    sincosAt(angle, sinA, cosA, b);
+    const cs = cosA[b], sn = sinA[b];
     ang[b] = angle;
-    cosA[b] = cs;
-    sinA[b] = sn;
     px[b] = jx;
     py[b] = jy;
     if (b === 0) {

@@ -13,6 +13,8 @@ import { updateKinematics } from './kinematics.ts';
 import { JOINT_ACTUATED, type Model } from './model.ts';
 import type { State } from './state.ts';
 
+const ACTUATED = JOINT_ACTUATED; // a private copy: an imported binding is loaded from its cell and checked at every use
+
 export function forward(m: Model, s: State, ctrl: Controller | null, dt: number): void {
   updateKinematics(m, s);
   if (ctrl) updateTargets(m, s, ctrl);
@@ -39,7 +41,7 @@ export function integrate(m: Model, s: State, ctrl: Controller | null, dt: numbe
     const tau = torque[b];
     const p = tau * qd[2 + b];
     work[b] += (p < 0 ? -p : p) * dt;
-    if (jointType[b] === JOINT_ACTUATED) effort += tau * tau;
+    if (jointType[b] === ACTUATED) effort += tau * tau;
   }
   s.effort += effort * dt;
   s.steps++;
