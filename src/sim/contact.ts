@@ -29,7 +29,7 @@
 // solves (usually 1, 2 when something slips; a point on the root only reruns the last two ABA
 // stages; dynamics.settleContacts runs the loop). Reported forces are the applied ones.
 import type { Model } from './model.ts';
-import type { State } from './state.ts';
+import { ABI_A, ABI_PA, ABI_STRIDE, type State } from './state.ts';
 
 // The step uses private copies of the exported codes: an exported (or imported) binding lives in a
 // cell that optimised code loads and checks on every use, a private const is folded to its value.
@@ -101,6 +101,7 @@ export function updateContacts(m: Model, s: State, dt: number): void {
 }
 
 const DONE = 0, ROOT = 1, ALL = 2; // private copies, as above
+const W = ABI_STRIDE, A = ABI_A, PA = ABI_PA; // State.abi's layout (dynamics.ts), private copies
 export const RESOLVED = DONE; // every force final
 export const RESOLVE_ROOT = ROOT; // only the root's contacts changed: dynamics.accelerations suffices
 export const RESOLVE_ALL = ALL; // solve the dynamics again (forwardDynamics)
@@ -113,7 +114,7 @@ export const RESOLVE_ALL = ALL; // solve the dynamics again (forwardDynamics)
  */
 export function resolveContacts(m: Model, s: State): number {
   const nc = m.nContact, mu = m.friction;
-  const a = s.a, cBody = m.contactBody, rxs = s.contactRx, rys = s.contactRy;
+  const z = s.abi, cBody = m.contactBody, rxs = s.contactRx, rys = s.contactRy;
   const mode = s.contactMode, ex = s.contactEx, ey = s.contactEy, ct = s.contactCt, cn = s.contactCn;
   const fxs = s.contactFx, fys = s.contactFy;
   let again = DONE, slipping = false;
@@ -122,10 +123,10 @@ export function resolveContacts(m: Model, s: State): number {
     if (md < STICK) continue; // OFF, FREE: no force (contactFx/Fy set to 0 in updateContacts)
     let fx = ex[i], fy = ey[i];
     if (md !== FROZEN) {
-      const b = cBody[i], t = 3 * b, a0 = a[t];
+      const b = cBody[i], t = W * b + A, a0 = z[t];
       const rx = rxs[i], ry = rys[i];
-      fy -= cn[i] * (rx * a0 + a[t + 2]);
-      if (md === STICK) fx -= ct[i] * (a[t + 1] - ry * a0);
+      fy -= cn[i] * (rx * a0 + z[t + 2]);
+      if (md === STICK) fx -= ct[i] * (z[t + 1] - ry * a0);
       const cap = mu * fy;
       if (fy < 0 || (md === SLIP ? fy !== ey[i] : fx > cap || fx < -cap)) {
         // fy < 0: the implicit damper would pull, so this point carries nothing (FREE). Otherwise
@@ -162,15 +163,15 @@ export function resolveContacts(m: Model, s: State): number {
 
 /** Adds a change (dEx, dEy, dCt, dCn) of a root contact's terms to the root's articulated quantities. */
 function patchRoot(s: State, rx: number, ry: number, dEx: number, dEy: number, dCt: number, dCn: number): void {
-  const IA = s.IA, pA = s.pA;
-  pA[0] -= rx * dEy - ry * dEx;
-  pA[1] -= dEx;
-  pA[2] -= dEy;
-  IA[0] += dCt * ry * ry + dCn * rx * rx;
-  IA[1] -= dCt * ry;
-  IA[2] += dCn * rx;
-  IA[3] += dCt;
-  IA[5] += dCn;
+  const z = s.abi; // the root's IA at 0…5, its pA at PA
+  z[PA] -= rx * dEy - ry * dEx;
+  z[PA + 1] -= dEx;
+  z[PA + 2] -= dEy;
+  z[0] += dCt * ry * ry + dCn * rx * rx;
+  z[1] -= dCt * ry;
+  z[2] += dCn * rx;
+  z[3] += dCt;
+  z[5] += dCn;
 }
 
 /**

@@ -56,15 +56,17 @@ export interface State {
   // dynamics scratch
   readonly tauExp: Float64Array; // N·m, (nBody) explicit part of the joint torque
   readonly cImpl: Float64Array; // N·m·s²/rad, (nBody) implicit coefficient dt·kd + dt²·kp
-  readonly c: Float64Array; // (3·nBody) velocity-product acceleration
-  readonly IA: Float64Array; // (6·nBody) articulated inertia, symmetric: 00 01 02 11 12 22
-  readonly pA: Float64Array; // (3·nBody) articulated bias force
-  readonly U: Float64Array; // (3·nBody) IA·S
-  readonly D: Float64Array; // (nBody) 1/(Sᵀ·IA·S + cImpl), the inverse of the joint's articulated inertia
-  readonly u: Float64Array; // (nBody) τ − Sᵀ·pA
-  readonly a: Float64Array; // (3·nBody) spatial acceleration
-  readonly sincos: Float64Array; // (2) scratch for fmath.sincos
+  /** (ABI_STRIDE·nBody) the articulated-body quantities of body b from ABI_STRIDE·b on, laid out
+   *  as the ABI_* offsets say. One array, not seven: optimised code checks the map, length and
+   *  base of every array a loop touches on every iteration, which cost more than the arithmetic. */
+  readonly abi: Float64Array;
 }
+
+// State.abi, per body: articulated inertia IA (6, symmetric: 00 01 02 11 12 22), articulated bias
+// force pA (3), U = IA·S (3), velocity-product acceleration c (3; its ω part is always 0), spatial
+// acceleration a (3), 1/D = 1/(Sᵀ·IA·S + cImpl), the inverse of the joint's articulated inertia,
+// and u = τ − Sᵀ·pA.
+export const ABI_IA = 0, ABI_PA = 6, ABI_U = 9, ABI_C = 12, ABI_A = 15, ABI_D = 18, ABI_UB = 19, ABI_STRIDE = 20;
 
 export function createState(model: Model): State {
   const n = model.nBody;
@@ -79,7 +81,7 @@ export function createState(model: Model): State {
     contactCt: f(model.nContact), contactCn: f(model.nContact),
     effort: 0, work: f(n),
     angle: f(n), cosA: f(n), sinA: f(n), ox: f(n), oy: f(n), px: f(n), py: f(n), cx: f(n), cy: f(n), v: f(3 * n),
-    tauExp: f(n), cImpl: f(n), c: f(3 * n), IA: f(6 * n), pA: f(3 * n), U: f(3 * n), D: f(n), u: f(n), a: f(3 * n), sincos: f(2),
+    tauExp: f(n), cImpl: f(n), abi: f(ABI_STRIDE * n),
   };
   resetState(model, s);
   return s;
