@@ -48,7 +48,7 @@ export function updateContacts(m: Model, s: State, dt: number): void {
   const x0 = s.q[0], y0 = s.q[1];
   const cosA = s.cosA, sinA = s.sinA, ox = s.ox, oy = s.oy, v = s.v;
   const on = s.contactOn, anchor = s.contactAnchor, fxs = s.contactFx, fys = s.contactFy;
-  const mode = s.contactMode, ex = s.contactEx, ey = s.contactEy, ct = s.contactCt, cn = s.contactCn;
+  const mode = s.contactMode, e = s.contactTerms; // per contact: ex, ey, ct, cn
   const cBody = m.contactBody, cX = m.contactX, cY = m.contactY, rxs = s.contactRx, rys = s.contactRy;
   for (let i = 0; i < nc; i++) {
     const b = cBody[i];
@@ -86,16 +86,17 @@ export function updateContacts(m: Model, s: State, dt: number): void {
     }
     const ft = -kt * (x - anchor[i]) - dtan * vx;
     const cap = mu * fn;
-    ey[i] = fn;
-    cn[i] = cN;
+    const j = 4 * i;
+    e[j + 1] = fn;
+    e[j + 3] = cN;
     if (ft > cap || ft < -cap) {
       mode[i] = SLIP;
-      ex[i] = ft > 0 ? cap : -cap;
-      ct[i] = 0;
+      e[j] = ft > 0 ? cap : -cap;
+      e[j + 2] = 0;
     } else {
       mode[i] = STICK;
-      ex[i] = ft;
-      ct[i] = cT;
+      e[j] = ft;
+      e[j + 2] = cT;
     }
   }
 }
@@ -115,20 +116,21 @@ export const RESOLVE_ALL = ALL; // solve the dynamics again (forwardDynamics)
 export function resolveContacts(m: Model, s: State): number {
   const nc = m.nContact, mu = m.friction;
   const z = s.abi, cBody = m.contactBody, rxs = s.contactRx, rys = s.contactRy;
-  const mode = s.contactMode, ex = s.contactEx, ey = s.contactEy, ct = s.contactCt, cn = s.contactCn;
+  const mode = s.contactMode, e = s.contactTerms; // per contact: ex, ey, ct, cn
   const fxs = s.contactFx, fys = s.contactFy;
   let again = DONE, slipping = false;
   for (let i = 0; i < nc; i++) {
     const md = mode[i];
     if (md < STICK) continue; // OFF, FREE: no force (contactFx/Fy set to 0 in updateContacts)
-    let fx = ex[i], fy = ey[i];
+    const j = 4 * i;
+    let fx = e[j], fy = e[j + 1];
     if (md !== FROZEN) {
       const b = cBody[i], t = W * b + A, a0 = z[t];
       const rx = rxs[i], ry = rys[i];
-      fy -= cn[i] * (rx * a0 + z[t + 2]);
-      if (md === STICK) fx -= ct[i] * (z[t + 1] - ry * a0);
+      fy -= e[j + 3] * (rx * a0 + z[t + 2]);
+      if (md === STICK) fx -= e[j + 2] * (z[t + 1] - ry * a0);
       const cap = mu * fy;
-      if (fy < 0 || (md === SLIP ? fy !== ey[i] : fx > cap || fx < -cap)) {
+      if (fy < 0 || (md === SLIP ? fy !== e[j + 1] : fx > cap || fx < -cap)) {
         // fy < 0: the implicit damper would pull, so this point carries nothing (FREE). Otherwise
         // it slips: the friction is exactly μ·fn (sign of the would-be stick force or of the
         // guess), with fn from this solve, both now constant (FROZEN).
@@ -142,13 +144,13 @@ export function resolveContacts(m: Model, s: State): number {
           mode[i] = FROZEN;
         }
         if (b === 0 && again !== ALL) {
-          patchRoot(s, rx, ry, nx - ex[i], ny - ey[i], -ct[i], -cn[i]);
+          patchRoot(s, rx, ry, nx - e[j], ny - e[j + 1], -e[j + 2], -e[j + 3]);
           again = ROOT;
         } else again = ALL;
-        ex[i] = nx;
-        ey[i] = ny;
-        ct[i] = 0;
-        cn[i] = 0;
+        e[j] = nx;
+        e[j + 1] = ny;
+        e[j + 2] = 0;
+        e[j + 3] = 0;
         fx = nx;
         fy = ny;
       }

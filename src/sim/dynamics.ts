@@ -33,7 +33,7 @@ export function forwardDynamics(m: Model, s: State): void {
   const g = m.gravity;
   const cImpl = s.cImpl, tauExp = s.tauExp;
   const nc = m.nContact, cBody = m.contactBody, cMode = s.contactMode, cRx = s.contactRx, cRy = s.contactRy;
-  const cEx = s.contactEx, cEy = s.contactEy, cCt = s.contactCt, cCn = s.contactCn;
+  const cTerms = s.contactTerms; // per contact: ex, ey, ct, cn
 
   // Pass 1: rigid-body inertias and bias forces, velocity-product accelerations.
   for (let b = 0; b < n; b++) {
@@ -64,12 +64,13 @@ export function forwardDynamics(m: Model, s: State): void {
   // implicit dampers' rank-1 inertias ct·PxᵀPx + cn·PyᵀPy with Px = (−ry, 1, 0), Py = (rx, 0, 1).
   for (let i = 0; i < nc; i++) {
     if (cMode[i] < 2) continue; // CONTACT_OFF, CONTACT_FREE
-    const fx = cEx[i], fy = cEy[i], rx = cRx[i], ry = cRy[i];
+    const j = 4 * i;
+    const fx = cTerms[j], fy = cTerms[j + 1], rx = cRx[i], ry = cRy[i];
     const o = W * cBody[i];
     z[o + PA] -= rx * fy - ry * fx;
     z[o + PA + 1] -= fx;
     z[o + PA + 2] -= fy;
-    const ct = cCt[i], cn = cCn[i];
+    const ct = cTerms[j + 2], cn = cTerms[j + 3];
     if (ct === 0 && cn === 0) continue;
     z[o] += ct * ry * ry + cn * rx * rx;
     z[o + 1] -= ct * ry;

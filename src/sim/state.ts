@@ -31,10 +31,10 @@ export interface State {
   readonly contactFy: Float64Array;
   // contact scratch (contact.ts): mode, explicit force and implicit coefficients of this step
   readonly contactMode: Uint8Array; // (nContact) CONTACT_OFF | _FREE | _STICK | _SLIP | _FROZEN
-  readonly contactEx: Float64Array; // N, (nContact) explicit part of the ground force
-  readonly contactEy: Float64Array;
-  readonly contactCt: Float64Array; // kg, (nContact) implicit tangential coefficient dt·d_t
-  readonly contactCn: Float64Array; // kg, (nContact) implicit normal coefficient dt·d
+  /** (4·nContact) per contact i from 4·i on: the explicit part of the ground force (x, N; y, N) and
+   *  the implicit tangential and normal coefficients dt·d_t and dt·d (kg). One array for the four,
+   *  as State.abi and for the same reason. */
+  readonly contactTerms: Float64Array;
   readonly contactRx: Float64Array; // m, (nContact) point relative to O
   readonly contactRy: Float64Array;
 
@@ -77,8 +77,7 @@ export function createState(model: Model): State {
     contactOn: new Uint8Array(model.nContact), contactAnchor: f(model.nContact),
     contactFx: f(model.nContact), contactFy: f(model.nContact),
     contactRx: f(model.nContact), contactRy: f(model.nContact),
-    contactMode: new Uint8Array(model.nContact), contactEx: f(model.nContact), contactEy: f(model.nContact),
-    contactCt: f(model.nContact), contactCn: f(model.nContact),
+    contactMode: new Uint8Array(model.nContact), contactTerms: f(4 * model.nContact),
     effort: 0, work: f(n),
     angle: f(n), cosA: f(n), sinA: f(n), ox: f(n), oy: f(n), px: f(n), py: f(n), cx: f(n), cy: f(n), v: f(3 * n),
     tauExp: f(n), cImpl: f(n), abi: f(ABI_STRIDE * n),
@@ -111,10 +110,7 @@ export function resetState(model: Model, s: State): void {
   s.contactFx.fill(0);
   s.contactFy.fill(0);
   s.contactMode.fill(0);
-  s.contactEx.fill(0);
-  s.contactEy.fill(0);
-  s.contactCt.fill(0);
-  s.contactCn.fill(0);
+  s.contactTerms.fill(0);
   s.effort = 0;
   s.work.fill(0);
 }
