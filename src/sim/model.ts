@@ -31,6 +31,10 @@ export interface Model {
   readonly inertia: Float64Array; // kg·m², (nBody) about the COM
   readonly comX: Float64Array; // m, (nBody) link frame
   readonly comY: Float64Array;
+  /** m, (6·nBody) copies of anchorPX, anchorPY, anchorCX, anchorCY, comX, comY, body b's from 6·b on:
+   *  the kinematics reads one array, not six (optimised code re-checks every array a loop touches on
+   *  every iteration). */
+  readonly bodyGeom: Float64Array;
   readonly length: Float64Array; // m, (nBody) for drawing
   readonly height: Float64Array; // m, (nBody) 0 for a rod
 
@@ -179,12 +183,17 @@ export function compile(c: CreatureFile): Model {
   qd0[1] = c.initial.rootVelocity?.[1] ?? 0;
   qd0[2] = (c.initial.rootAngularVelocityDeg ?? 0) * DEG;
 
+  const bodyGeom = new Float64Array(6 * n);
+  for (let b = 0; b < n; b++) {
+    bodyGeom.set([m.anchorPX[b], m.anchorPY[b], m.anchorCX[b], m.anchorCY[b], m.comX[b], m.comY[b]], 6 * b);
+  }
+
   let totalMass = 0;
   for (let b = 0; b < n; b++) totalMass += m.mass[b];
 
   return Object.freeze({
     name: c.name, nBody: n, nDof, nAct: actNames.length, nContact: contactBody.length,
-    ...m, actBody,
+    ...m, actBody, bodyGeom,
     contactBody: new Int32Array(contactBody), contactX: new Float64Array(contactX), contactY: new Float64Array(contactY),
     gravity: c.gravity, dt: c.simulation.dt,
     groundK: c.ground.stiffness, groundD: c.ground.damping,
