@@ -49,10 +49,10 @@ export function updateContacts(m: Model, s: State, dt: number): void {
   const cosA = s.cosA, sinA = s.sinA, ox = s.ox, oy = s.oy, v = s.v;
   const on = s.contactOn, anchor = s.contactAnchor, fxs = s.contactFx, fys = s.contactFy;
   const mode = s.contactMode, e = s.contactTerms; // per contact: ex, ey, ct, cn
-  const cBody = m.contactBody, cX = m.contactX, cY = m.contactY, rxs = s.contactRx, rys = s.contactRy;
+  const cBody = m.contactBody, cXY = m.contactXY, rxs = s.contactRx, rys = s.contactRy;
   for (let i = 0; i < nc; i++) {
     const b = cBody[i];
-    const lx = cX[i], ly = cY[i];
+    const lx = cXY[2 * i], ly = cXY[2 * i + 1];
     const cs = cosA[b], sn = sinA[b];
     const rx = ox[b] + cs * lx - sn * ly;
     const ry = oy[b] + sn * lx + cs * ly;

@@ -57,6 +57,7 @@ export interface Model {
   readonly contactBody: Int32Array; // (nContact)
   readonly contactX: Float64Array; // m, (nContact) link frame
   readonly contactY: Float64Array;
+  readonly contactXY: Float64Array; // m, (2·nContact) contactX, contactY interleaved: one array for the step, as bodyGeom
   readonly fragile: Uint8Array; // (nBody)
 
   readonly gravity: number; // m/s², along −y
@@ -195,6 +196,7 @@ export function compile(c: CreatureFile): Model {
     name: c.name, nBody: n, nDof, nAct: actNames.length, nContact: contactBody.length,
     ...m, actBody, bodyGeom,
     contactBody: new Int32Array(contactBody), contactX: new Float64Array(contactX), contactY: new Float64Array(contactY),
+    contactXY: new Float64Array(contactX.flatMap((x, i) => [x, contactY[i]])),
     gravity: c.gravity, dt: c.simulation.dt,
     groundK: c.ground.stiffness, groundD: c.ground.damping,
     groundKt: c.ground.tangentialStiffness ?? c.ground.stiffness,
