@@ -144,7 +144,18 @@ export function resolveContacts(m: Model, s: State): number {
           mode[i] = FROZEN;
         }
         if (b === 0 && again !== ALL) {
-          patchRoot(s, rx, ry, nx - e[j], ny - e[j + 1], -e[j + 2], -e[j + 3]);
+          // The change of this root contact's terms, patched into the root's IA (z[0…5]) and pA
+          // (z[PA…]). Written out here, not called: a call that the optimiser did not inline
+          // boxes its six numbers, an allocation in the step.
+          const dEx = nx - e[j], dEy = ny - e[j + 1], dCt = -e[j + 2], dCn = -e[j + 3];
+          z[PA] -= rx * dEy - ry * dEx;
+          z[PA + 1] -= dEx;
+          z[PA + 2] -= dEy;
+          z[0] += dCt * ry * ry + dCn * rx * rx;
+          z[1] -= dCt * ry;
+          z[2] += dCn * rx;
+          z[3] += dCt;
+          z[5] += dCn;
           again = ROOT;
         } else again = ALL;
         e[j] = nx;
@@ -161,19 +172,6 @@ export function resolveContacts(m: Model, s: State): number {
   }
   if (again === DONE && slipping) moveAnchors(m, s);
   return again;
-}
-
-/** Adds a change (dEx, dEy, dCt, dCn) of a root contact's terms to the root's articulated quantities. */
-function patchRoot(s: State, rx: number, ry: number, dEx: number, dEy: number, dCt: number, dCn: number): void {
-  const z = s.abi; // the root's IA at 0…5, its pA at PA
-  z[PA] -= rx * dEy - ry * dEx;
-  z[PA + 1] -= dEx;
-  z[PA + 2] -= dEy;
-  z[0] += dCt * ry * ry + dCn * rx * rx;
-  z[1] -= dCt * ry;
-  z[2] += dCn * rx;
-  z[3] += dCt;
-  z[5] += dCn;
 }
 
 /**
