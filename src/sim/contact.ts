@@ -29,13 +29,16 @@
 // solves (usually 1, 2 when something slips; a point on the root only reruns the last two ABA
 // stages; dynamics.settleContacts runs the loop). Reported forces are the applied ones.
 import type { Model } from './model.ts';
-import type { State } from './state.ts';
+import { ABI_A, ABI_PA, ABI_STRIDE, type State } from './state.ts';
 
-export const CONTACT_OFF = 0; // above the ground line
-export const CONTACT_FREE = 1; // below it, but spring + damper would pull: no force
-export const CONTACT_STICK = 2; // implicit normal and tangential dampers
-export const CONTACT_SLIP = 3; // implicit normal damper, friction μ·(explicit normal)
-export const CONTACT_FROZEN = 4; // a constant force (±μ·fn, fn) fixed by an earlier solve
+// The step uses private copies of the exported codes: an exported (or imported) binding lives in a
+// cell that optimised code loads and checks on every use, a private const is folded to its value.
+const OFF = 0, FREE = 1, STICK = 2, SLIP = 3, FROZEN = 4;
+export const CONTACT_OFF = OFF; // above the ground line
+export const CONTACT_FREE = FREE; // below it, but spring + damper would pull: no force
+export const CONTACT_STICK = STICK; // implicit normal and tangential dampers
+export const CONTACT_SLIP = SLIP; // implicit normal damper, friction μ·(explicit normal)
+export const CONTACT_FROZEN = FROZEN; // a constant force (±μ·fn, fn) fixed by an earlier solve
 
 /** Stage 1: contact points, modes, explicit forces and implicit coefficients (dt·d) for this step. */
 export function updateContacts(m: Model, s: State, dt: number): void {
@@ -45,11 +48,11 @@ export function updateContacts(m: Model, s: State, dt: number): void {
   const x0 = s.q[0], y0 = s.q[1];
   const cosA = s.cosA, sinA = s.sinA, ox = s.ox, oy = s.oy, v = s.v;
   const on = s.contactOn, anchor = s.contactAnchor, fxs = s.contactFx, fys = s.contactFy;
-  const mode = s.contactMode, ex = s.contactEx, ey = s.contactEy, ct = s.contactCt, cn = s.contactCn;
-  const cBody = m.contactBody, cX = m.contactX, cY = m.contactY, rxs = s.contactRx, rys = s.contactRy;
+  const mode = s.contactMode, e = s.contactTerms; // per contact: ex, ey, ct, cn
+  const cBody = m.contactBody, cXY = m.contactXY, rxs = s.contactRx, rys = s.contactRy;
   for (let i = 0; i < nc; i++) {
     const b = cBody[i];
-    const lx = cX[i], ly = cY[i];
+    const lx = cXY[2 * i], ly = cXY[2 * i + 1];
     const cs = cosA[b], sn = sinA[b];
     const rx = ox[b] + cs * lx - sn * ly;
     const ry = oy[b] + sn * lx + cs * ly;
@@ -58,7 +61,7 @@ export function updateContacts(m: Model, s: State, dt: number): void {
     const y = y0 + ry;
     if (y >= 0) {
       on[i] = 0;
-      mode[i] = CONTACT_OFF;
+      mode[i] = OFF;
       fxs[i] = 0;
       fys[i] = 0;
       continue;
@@ -75,7 +78,7 @@ export function updateContacts(m: Model, s: State, dt: number): void {
     const fn = -k * y - d * vy;
     if (fn <= 0) {
       // The damper lets go, and the anchor with it: an unloaded point keeps no tangential spring.
-      mode[i] = CONTACT_FREE;
+      mode[i] = FREE;
       anchor[i] = x;
       fxs[i] = 0;
       fys[i] = 0;
@@ -83,23 +86,26 @@ export function updateContacts(m: Model, s: State, dt: number): void {
     }
     const ft = -kt * (x - anchor[i]) - dtan * vx;
     const cap = mu * fn;
-    ey[i] = fn;
-    cn[i] = cN;
+    const j = 4 * i;
+    e[j + 1] = fn;
+    e[j + 3] = cN;
     if (ft > cap || ft < -cap) {
-      mode[i] = CONTACT_SLIP;
-      ex[i] = ft > 0 ? cap : -cap;
-      ct[i] = 0;
+      mode[i] = SLIP;
+      e[j] = ft > 0 ? cap : -cap;
+      e[j + 2] = 0;
     } else {
-      mode[i] = CONTACT_STICK;
-      ex[i] = ft;
-      ct[i] = cT;
+      mode[i] = STICK;
+      e[j] = ft;
+      e[j + 2] = cT;
     }
   }
 }
 
-export const RESOLVED = 0; // every force final
-export const RESOLVE_ROOT = 1; // only the root's contacts changed: dynamics.accelerations suffices
-export const RESOLVE_ALL = 2; // solve the dynamics again (forwardDynamics)
+const DONE = 0, ROOT = 1, ALL = 2; // private copies, as above
+const W = ABI_STRIDE, A = ABI_A, PA = ABI_PA; // State.abi's layout (dynamics.ts), private copies
+export const RESOLVED = DONE; // every force final
+export const RESOLVE_ROOT = ROOT; // only the root's contacts changed: dynamics.accelerations suffices
+export const RESOLVE_ALL = ALL; // solve the dynamics again (forwardDynamics)
 
 /**
  * Stage 3, after a forward-dynamics solve: the forces actually applied, written into contactFx/Fy.
@@ -109,64 +115,63 @@ export const RESOLVE_ALL = 2; // solve the dynamics again (forwardDynamics)
  */
 export function resolveContacts(m: Model, s: State): number {
   const nc = m.nContact, mu = m.friction;
-  const a = s.a, cBody = m.contactBody, rxs = s.contactRx, rys = s.contactRy;
-  const mode = s.contactMode, ex = s.contactEx, ey = s.contactEy, ct = s.contactCt, cn = s.contactCn;
+  const z = s.abi, cBody = m.contactBody, rxs = s.contactRx, rys = s.contactRy;
+  const mode = s.contactMode, e = s.contactTerms; // per contact: ex, ey, ct, cn
   const fxs = s.contactFx, fys = s.contactFy;
-  let again = RESOLVED, slipping = false;
+  let again = DONE, slipping = false;
   for (let i = 0; i < nc; i++) {
     const md = mode[i];
-    if (md < CONTACT_STICK) continue; // OFF, FREE: no force (contactFx/Fy set to 0 in updateContacts)
-    let fx = ex[i], fy = ey[i];
-    if (md !== CONTACT_FROZEN) {
-      const b = cBody[i], t = 3 * b, a0 = a[t];
+    if (md < STICK) continue; // OFF, FREE: no force (contactFx/Fy set to 0 in updateContacts)
+    const j = 4 * i;
+    let fx = e[j], fy = e[j + 1];
+    if (md !== FROZEN) {
+      const b = cBody[i], t = W * b + A, a0 = z[t];
       const rx = rxs[i], ry = rys[i];
-      fy -= cn[i] * (rx * a0 + a[t + 2]);
-      if (md === CONTACT_STICK) fx -= ct[i] * (a[t + 1] - ry * a0);
+      fy -= e[j + 3] * (rx * a0 + z[t + 2]);
+      if (md === STICK) fx -= e[j + 2] * (z[t + 1] - ry * a0);
       const cap = mu * fy;
-      if (fy < 0 || (md === CONTACT_SLIP ? fy !== ey[i] : fx > cap || fx < -cap)) {
+      if (fy < 0 || (md === SLIP ? fy !== e[j + 1] : fx > cap || fx < -cap)) {
         // fy < 0: the implicit damper would pull, so this point carries nothing (FREE). Otherwise
         // it slips: the friction is exactly μ·fn (sign of the would-be stick force or of the
         // guess), with fn from this solve, both now constant (FROZEN).
         let nx = 0, ny = 0;
         if (fy < 0) {
-          mode[i] = CONTACT_FREE;
+          mode[i] = FREE;
           s.contactAnchor[i] = s.q[0] + rx;
         } else {
           nx = fx > 0 ? cap : -cap;
           ny = fy;
-          mode[i] = CONTACT_FROZEN;
+          mode[i] = FROZEN;
         }
-        if (b === 0 && again !== RESOLVE_ALL) {
-          patchRoot(s, rx, ry, nx - ex[i], ny - ey[i], -ct[i], -cn[i]);
-          again = RESOLVE_ROOT;
-        } else again = RESOLVE_ALL;
-        ex[i] = nx;
-        ey[i] = ny;
-        ct[i] = 0;
-        cn[i] = 0;
+        if (b === 0 && again !== ALL) {
+          // The change of this root contact's terms, patched into the root's IA (z[0…5]) and pA
+          // (z[PA…]). Written out here, not called: a call that the optimiser did not inline
+          // boxes its six numbers, an allocation in the step.
+          const dEx = nx - e[j], dEy = ny - e[j + 1], dCt = -e[j + 2], dCn = -e[j + 3];
+          z[PA] -= rx * dEy - ry * dEx;
+          z[PA + 1] -= dEx;
+          z[PA + 2] -= dEy;
+          z[0] += dCt * ry * ry + dCn * rx * rx;
+          z[1] -= dCt * ry;
+          z[2] += dCn * rx;
+          z[3] += dCt;
+          z[5] += dCn;
+          again = ROOT;
+        } else again = ALL;
+        e[j] = nx;
+        e[j + 1] = ny;
+        e[j + 2] = 0;
+        e[j + 3] = 0;
         fx = nx;
         fy = ny;
       }
     }
-    if (mode[i] >= CONTACT_SLIP) slipping = true;
+    if (mode[i] >= SLIP) slipping = true;
     fxs[i] = fx;
     fys[i] = fy;
   }
-  if (again === RESOLVED && slipping) moveAnchors(m, s);
+  if (again === DONE && slipping) moveAnchors(m, s);
   return again;
-}
-
-/** Adds a change (dEx, dEy, dCt, dCn) of a root contact's terms to the root's articulated quantities. */
-function patchRoot(s: State, rx: number, ry: number, dEx: number, dEy: number, dCt: number, dCn: number): void {
-  const IA = s.IA, pA = s.pA;
-  pA[0] -= rx * dEy - ry * dEx;
-  pA[1] -= dEx;
-  pA[2] -= dEy;
-  IA[0] += dCt * ry * ry + dCn * rx * rx;
-  IA[1] -= dCt * ry;
-  IA[2] += dCn * rx;
-  IA[3] += dCt;
-  IA[5] += dCn;
 }
 
 /**
@@ -180,7 +185,7 @@ function moveAnchors(m: Model, s: State): void {
   const nc = m.nContact, kt = m.groundKt;
   const mode = s.contactMode, rxs = s.contactRx, anchor = s.contactAnchor, fxs = s.contactFx, x0 = s.q[0];
   for (let i = 0; i < nc; i++) {
-    if (mode[i] !== CONTACT_FROZEN && mode[i] !== CONTACT_SLIP) continue;
+    if (mode[i] !== FROZEN && mode[i] !== SLIP) continue;
     const x = x0 + rxs[i];
     const ft = fxs[i];
     let fs = -kt * (x - anchor[i]);

@@ -31,10 +31,10 @@ export interface State {
   readonly contactFy: Float64Array;
   // contact scratch (contact.ts): mode, explicit force and implicit coefficients of this step
   readonly contactMode: Uint8Array; // (nContact) CONTACT_OFF | _FREE | _STICK | _SLIP | _FROZEN
-  readonly contactEx: Float64Array; // N, (nContact) explicit part of the ground force
-  readonly contactEy: Float64Array;
-  readonly contactCt: Float64Array; // kg, (nContact) implicit tangential coefficient dt·d_t
-  readonly contactCn: Float64Array; // kg, (nContact) implicit normal coefficient dt·d
+  /** (4·nContact) per contact i from 4·i on: the explicit part of the ground force (x, N; y, N) and
+   *  the implicit tangential and normal coefficients dt·d_t and dt·d (kg). One array for the four,
+   *  as State.abi and for the same reason. */
+  readonly contactTerms: Float64Array;
   readonly contactRx: Float64Array; // m, (nContact) point relative to O
   readonly contactRy: Float64Array;
 
@@ -56,15 +56,17 @@ export interface State {
   // dynamics scratch
   readonly tauExp: Float64Array; // N·m, (nBody) explicit part of the joint torque
   readonly cImpl: Float64Array; // N·m·s²/rad, (nBody) implicit coefficient dt·kd + dt²·kp
-  readonly c: Float64Array; // (3·nBody) velocity-product acceleration
-  readonly IA: Float64Array; // (6·nBody) articulated inertia, symmetric: 00 01 02 11 12 22
-  readonly pA: Float64Array; // (3·nBody) articulated bias force
-  readonly U: Float64Array; // (3·nBody) IA·S
-  readonly D: Float64Array; // (nBody) 1/(Sᵀ·IA·S + cImpl), the inverse of the joint's articulated inertia
-  readonly u: Float64Array; // (nBody) τ − Sᵀ·pA
-  readonly a: Float64Array; // (3·nBody) spatial acceleration
-  readonly sincos: Float64Array; // (2) scratch for fmath.sincos
+  /** (ABI_STRIDE·nBody) the articulated-body quantities of body b from ABI_STRIDE·b on, laid out
+   *  as the ABI_* offsets say. One array, not seven: optimised code checks the map, length and
+   *  base of every array a loop touches on every iteration, which cost more than the arithmetic. */
+  readonly abi: Float64Array;
 }
+
+// State.abi, per body: articulated inertia IA (6, symmetric: 00 01 02 11 12 22), articulated bias
+// force pA (3), U = IA·S (3), velocity-product acceleration c (3; its ω part is always 0), spatial
+// acceleration a (3), 1/D = 1/(Sᵀ·IA·S + cImpl), the inverse of the joint's articulated inertia,
+// and u = τ − Sᵀ·pA.
+export const ABI_IA = 0, ABI_PA = 6, ABI_U = 9, ABI_C = 12, ABI_A = 15, ABI_D = 18, ABI_UB = 19, ABI_STRIDE = 20;
 
 export function createState(model: Model): State {
   const n = model.nBody;
@@ -75,11 +77,10 @@ export function createState(model: Model): State {
     contactOn: new Uint8Array(model.nContact), contactAnchor: f(model.nContact),
     contactFx: f(model.nContact), contactFy: f(model.nContact),
     contactRx: f(model.nContact), contactRy: f(model.nContact),
-    contactMode: new Uint8Array(model.nContact), contactEx: f(model.nContact), contactEy: f(model.nContact),
-    contactCt: f(model.nContact), contactCn: f(model.nContact),
+    contactMode: new Uint8Array(model.nContact), contactTerms: f(4 * model.nContact),
     effort: 0, work: f(n),
     angle: f(n), cosA: f(n), sinA: f(n), ox: f(n), oy: f(n), px: f(n), py: f(n), cx: f(n), cy: f(n), v: f(3 * n),
-    tauExp: f(n), cImpl: f(n), c: f(3 * n), IA: f(6 * n), pA: f(3 * n), U: f(3 * n), D: f(n), u: f(n), a: f(3 * n), sincos: f(2),
+    tauExp: f(n), cImpl: f(n), abi: f(ABI_STRIDE * n),
   };
   resetState(model, s);
   return s;
@@ -109,10 +110,7 @@ export function resetState(model: Model, s: State): void {
   s.contactFx.fill(0);
   s.contactFy.fill(0);
   s.contactMode.fill(0);
-  s.contactEx.fill(0);
-  s.contactEy.fill(0);
-  s.contactCt.fill(0);
-  s.contactCn.fill(0);
+  s.contactTerms.fill(0);
   s.effort = 0;
   s.work.fill(0);
 }
