@@ -111,3 +111,8 @@ export const MAX_EXPORT_VALUES = 10_000_000;
 export const MAX_EXPORT_FPS = 1000;
 /** Control cycles a seamless loop may span (n periods chosen so n·period is a whole number of frames). */
 export const MAX_LOOP_CYCLES = 64;
+/** Strobe / film strip (issue 11): copies in one picture (the paper's Figs. 9–10 show about a
+ *  dozen), and the time between copies, s (at least a few steps; at most a minute). */
+export const MAX_STROBE_COPIES = 100;
+export const MIN_STROBE_INTERVAL = 0.001;
+export const MAX_STROBE_INTERVAL = 60;

@@ -2,12 +2,13 @@
 // BVH (Blender), keyframe CSV (the trace's columns) or JSON (the whole frame table), one span or
 // one seamless cycle, walking off or in place. Frames come from src/export (the same core the
 // app will use); the file is written whole or not at all (safe-write).
-import { MAX_DT, MAX_EXPORT_FPS, MAX_EXPORT_FRAMES, MAX_LOOP_CYCLES, MAX_TRIAL_SECONDS, MIN_DT } from '../limits.ts';
+import { MAX_DT, MAX_EXPORT_FPS, MAX_EXPORT_FRAMES, MAX_LOOP_CYCLES, MAX_STROBE_COPIES, MAX_STROBE_INTERVAL, MAX_TRIAL_SECONDS, MIN_DT, MIN_STROBE_INTERVAL } from '../limits.ts';
 import { compile, compileGait } from '../sim/index.ts';
 import { findCycle, loopError, removeTravel, type CycleResult } from '../export/cycle.ts';
 import { ExportError, sampleFrames, type FrameSpan } from '../export/frames.ts';
 import { BROWSER_ONLY_FORMATS, DEFAULT_DRAW, EXPORT_FORMATS } from '../export/registry.ts';
-import { dtFlag, numberIn, parseFlags, positiveNumber, type FlagSpecs } from './args.ts';
+import { strobeSpan } from '../export/strobe.ts';
+import { dtFlag, integerIn, numberIn, parseFlags, positiveNumber, type FlagSpecs } from './args.ts';
 import { UserError } from './errors.ts';
 import { loadCreature, loadGait } from './simulate.ts';
 import { probeWritable, writeFileSafe } from './safe-write.ts';
@@ -21,12 +22,14 @@ const DEFAULT_FPS = 30;
 const DEFAULT_FROM = 0;
 const DEFAULT_TO = 4; // s: the whole default trial
 const SWITCHES = ['cycle', 'in-place'] as const;
+const DEFAULT_STROBE_COUNT = 8;
 
-export const EXPORT_USAGE = `usage: windup export --creature FILE --gait FILE --format bvh|csv|json --out FILE
+export const EXPORT_USAGE = `usage: windup export --creature FILE --gait FILE --format bvh|csv|json|strobe-svg --out FILE
          [--fps N] [--cycle | --from S --to S] [--in-place] [--dt S]
 
   --format F     bvh (a BVH skeleton for Blender), csv (the columns of simulate --trace, one row per
-                 frame) or json (the whole frame table, units in its header); ${COMING_FORMATS.join(', ')}: not yet
+                 frame), json (the whole frame table, units in its header) or strobe-svg (copies of the
+                 creature along its path, the paper's Figs. 9–10); ${COMING_FORMATS.join(', ')}: not yet
   --fps N        frames per second, > 0 and ≤ ${MAX_EXPORT_FPS}, at most 1/dt (default ${DEFAULT_FPS})
   --from S       first frame's time, s (default ${DEFAULT_FROM}); --to S: last frame's time at most, s (default ${DEFAULT_TO});
                  both in [0, ${MAX_TRIAL_SECONDS}], at most ${MAX_EXPORT_FRAMES} frames
@@ -34,6 +37,9 @@ export const EXPORT_USAGE = `usage: windup export --creature FILE --gait FILE --
                  number of frames (the last frame is the first again); a gait with no period exports
                  --from/--to instead and says so
   --in-place     remove the root's horizontal travel, linearly over the frames (a loop on the spot)
+  --strobe-count N, --strobe-interval S   strobe-svg only: N copies (default ${DEFAULT_STROBE_COUNT}, at most ${MAX_STROBE_COPIES})
+                 S seconds apart (in [${MIN_STROBE_INTERVAL}, ${MAX_STROBE_INTERVAL}]; default: spread over --from/--to or the cycle),
+                 starting at --from (or the cycle's start); strobe-svg takes no --fps
   --dt S         time step, s, in [${MIN_DT}, ${MAX_DT}] (default the creature's simulation.dt)
   --out FILE     the file written (whole or not at all)
 
@@ -49,6 +55,8 @@ const FLAGS: FlagSpecs = {
   from: { value: 'S' },
   to: { value: 'S' },
   dt: { value: 'S' },
+  'strobe-count': { value: 'N' },
+  'strobe-interval': { value: 'S' },
 };
 
 /** The bare switches (--cycle, --in-place) taken out of argv; the rest are --flag value pairs. */
@@ -90,6 +98,11 @@ export function exportCommand(argv: readonly string[]): string {
   const { rest, on } = takeSwitches(argv);
   const f = parseFlags(rest, FLAGS);
   const format = formatFlag(f.format);
+  const strobe = format === 'strobe-svg';
+  if (strobe && f.fps !== undefined) throw new UserError('--fps: strobe-svg takes --strobe-interval (the time between copies), not --fps');
+  for (const k of ['strobe-count', 'strobe-interval'] as const) if (!strobe && f[k] !== undefined) throw new UserError(`--${k}: only for --format strobe-svg`);
+  const strobeCount = f['strobe-count'] !== undefined ? integerIn('strobe-count', f['strobe-count'], 1, MAX_STROBE_COPIES) : DEFAULT_STROBE_COUNT;
+  const strobeInterval = f['strobe-interval'] !== undefined ? numberIn('strobe-interval', f['strobe-interval'], MIN_STROBE_INTERVAL, MAX_STROBE_INTERVAL) : null;
   const fps = f.fps !== undefined ? positiveNumber('fps', f.fps, MAX_EXPORT_FPS) : DEFAULT_FPS;
   const from = f.from !== undefined ? numberIn('from', f.from, 0, MAX_TRIAL_SECONDS) : DEFAULT_FROM;
   const to = f.to !== undefined ? numberIn('to', f.to, 0, MAX_TRIAL_SECONDS) : Math.max(DEFAULT_TO, from);
@@ -117,12 +130,22 @@ export function exportCommand(argv: readonly string[]): string {
       process.stderr.write(`${terminalSafe(`export: ${note}`)}\n`);
     }
   }
+  if (strobe) {
+    // The copies are the frames: count of them, interval apart, over the span (or the cycle) by default.
+    const interval = strobeInterval ?? Math.max(MIN_STROBE_INTERVAL, (span.to - span.from) / Math.max(1, strobeCount - 1));
+    try {
+      span = strobeSpan(span.from, { count: strobeCount, interval });
+    } catch (e) {
+      throw e instanceof ExportError ? new UserError(`--${e.field}: ${e.message.replace(/^[a-z-]+: /, '')}`) : e;
+    }
+  }
   let table;
   try {
     table = sampleFrames(creature, model, ctrl, span, dt);
   } catch (e) {
     if (e instanceof ExportError) {
       // In a loop the span is the cycle's, not --from/--to: a loop too long for the limits names --cycle.
+      if (strobe && (e.field === 'fps' || e.field === 'to')) throw new UserError(`--strobe-interval: ${strobeCount} copies ${1 / span.fps} s apart: ${e.message}`);
       const prefix = !e.field ? `${f.gait}: ` : cycle?.found && e.field !== 'fps' ? '--cycle: ' : '--';
       throw new UserError(prefix + e.message);
     }
@@ -132,7 +155,7 @@ export function exportCommand(argv: readonly string[]): string {
   const meta = { creature: creature.name, gait: f.gait, inPlace: on.has('in-place'), cycle };
   const text = EXPORT_FORMATS.get(format)!.encode({ creature, table, meta, draw: DEFAULT_DRAW });
   writeFileSafe(f.out, text);
-  const summary: ExportSummary = { format, out: f.out, frames: table.count, fps, from: span.from, to: span.to, dt, inPlace: on.has('in-place'), cycle, loopError: loopError(table) };
+  const summary: ExportSummary = { format, out: f.out, frames: table.count, fps: span.fps, from: span.from, to: span.to, dt, inPlace: on.has('in-place'), cycle, loopError: loopError(table) };
   if (note) summary.note = note;
   return JSON.stringify(summary);
 }

@@ -6,6 +6,7 @@ import type { CreatureFile } from '../formats/types.ts';
 import { framesBvh } from './bvh.ts';
 import type { FrameTable } from './frames.ts';
 import { framesCsv, framesJson } from './keyframes.ts';
+import { strobeSvg } from './strobe.ts';
 
 /** Drawing settings for the formats that draw the creature (ignored by the data formats). */
 export interface DrawOptions {
@@ -36,6 +37,8 @@ const FORMAT_LIST: ExportFormat[] = [
   { id: 'bvh', label: 'BVH skeleton (Blender)', ext: 'bvh', mime: 'text/plain', encode: (i) => framesBvh(i.table) },
   { id: 'csv', label: 'Keyframes CSV (simulate --trace columns)', ext: 'csv', mime: 'text/csv', encode: (i) => framesCsv(i.table) },
   { id: 'json', label: 'Keyframes JSON (frame table)', ext: 'json', mime: 'application/json', encode: (i) => framesJson(i.table, i.meta) },
+  // Every frame of the table is one copy: sample it at the copies' times (strobe.ts strobeSpan).
+  { id: 'strobe-svg', label: 'Strobe / film strip SVG (copies along the path)', ext: 'svg', mime: 'image/svg+xml', encode: (i) => strobeSvg(i.creature, i.table, i.draw) },
 ];
 
 /** Formats that need the browser (WebCodecs): the CLI refuses them with a line that says so. */

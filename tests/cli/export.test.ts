@@ -69,7 +69,7 @@ describe('windup export', () => {
 
   it('bad settings exit 2 naming the flag', async () => {
     const out = join(dir, 'bad.csv');
-    for (const f of ['lottie', 'svg', 'gif', 'sprites', 'strobe-svg']) {
+    for (const f of ['lottie', 'svg', 'gif', 'sprites']) {
       expectUserError(await exp('--format', f, '--out', out), `--format: ${f} is not available yet`);
     }
     for (const f of ['webm', 'mp4']) {
