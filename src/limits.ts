@@ -116,3 +116,8 @@ export const MAX_LOOP_CYCLES = 64;
 export const MAX_STROBE_COPIES = 100;
 export const MIN_STROBE_INTERVAL = 0.001;
 export const MAX_STROBE_INTERVAL = 60;
+/** The Export panel (issue 11): picture size, px (even, for H.264's 4:2:0), and the trial the
+ *  scrubber covers, s (a found cycle may lengthen it to its end, up to MAX_TRIAL_SECONDS). */
+export const MIN_EXPORT_SIZE = 16;
+export const MAX_EXPORT_SIZE = 3840;
+export const MAX_TIMELINE_SECONDS = 120;

@@ -3,6 +3,7 @@ import { decodeShare } from '../formats/share-link.ts';
 import { titleOf } from './autosave.ts';
 import { initAnalysisPanel } from './analysis-panel.ts';
 import { initBuildPanel } from './build/build-panel.ts';
+import { initExportPanel } from './export/export-panel.ts';
 import { initCreaturePanel } from './creature-panel.ts';
 import type { ErrorBox } from './errors.ts';
 import { initFilesPanel } from './files-panel.ts';
@@ -117,6 +118,7 @@ export function initPanels(ctx: AppContext, start: Startup, sessions: SessionMan
   initFilesPanel(files, ctx, settings);
   initAnalysisPanel(document.getElementById('panel-analysis')!, ctx);
   initBuildPanel(document.getElementById('panel-build')!, ctx, settings);
+  initExportPanel(document.getElementById('panel-export')!, ctx);
 
   // The autosave's notices sit under the error box (index.html is not ours to change).
   const notices = new Notices();

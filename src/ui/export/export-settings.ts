@@ -1,0 +1,115 @@
+// The Export panel's settings: frame rate, the trial the scrubber covers, picture size, background,
+// camera, in place, the format (the registry's, so formats added there appear here, plus video) and
+// the strobe's copies and interval. `read` checks each against src/limits.ts and names the field.
+import { EXPORT_FORMATS, type DrawOptions } from '../../export/registry.ts';
+import { MAX_EXPORT_FPS, MAX_EXPORT_SIZE, MAX_STROBE_COPIES, MAX_STROBE_INTERVAL, MAX_TIMELINE_SECONDS, MIN_EXPORT_SIZE, MIN_STROBE_INTERVAL } from '../../limits.ts';
+import { h } from '../dom.ts';
+import type { CameraMode } from './frame-draw.ts';
+import { VIDEO_CHOICES } from './video-choices.ts';
+
+/** Registry formats listed by their own buttons rather than in the format list. */
+const OWN_SECTION = new Set(['strobe-svg']);
+
+export interface Settings {
+  fps: number;
+  seconds: number;
+  draw: DrawOptions;
+  camera: CameraMode;
+  inPlace: boolean;
+  format: string; // a registry id, or a VIDEO_CHOICES id
+  strobeCount: number;
+  strobeInterval: number | null; // s; null: spread over the span
+}
+
+export type Read = { ok: true; value: Settings } | { ok: false; field: string; message: string };
+
+export class SettingsForm {
+  readonly el: HTMLElement;
+  readonly strobeEl: HTMLElement;
+  readonly format: HTMLSelectElement;
+  readonly inPlace: HTMLInputElement;
+  private readonly inputs: Record<string, HTMLInputElement | HTMLSelectElement> = {};
+
+  constructor() {
+    const num = (key: string, label: string, value: string, attrs: Record<string, string | number> = {}) => {
+      const input = h('input', { type: 'number', value, 'data-testid': `export-${key}`, 'aria-label': label, ...attrs });
+      this.inputs[key] = input;
+      return h('label', { class: 'field' }, h('span', { text: label }), input);
+    };
+    const select = (key: string, label: string, options: [string, string][]) => {
+      const s = h('select', { 'data-testid': `export-${key}`, 'aria-label': label });
+      for (const [v, t] of options) s.append(new Option(t, v));
+      this.inputs[key] = s;
+      return { s, wrap: h('label', { class: 'field' }, h('span', { text: label }), s) };
+    };
+    this.format = select('format', 'Format', []).s;
+    for (const f of EXPORT_FORMATS.values()) if (!OWN_SECTION.has(f.id)) this.format.append(new Option(f.label, f.id));
+    for (const v of VIDEO_CHOICES) this.format.append(new Option(`${v.label} (exact frame rate)`, v.id));
+    this.inPlace = h('input', { type: 'checkbox', 'data-testid': 'export-in-place' });
+    const colour = h('input', { type: 'color', value: '#ffffff', 'data-testid': 'export-bg-colour', 'aria-label': 'Background colour' });
+    this.inputs['bg-colour'] = colour;
+    const bg = select('background', 'Background', [['colour', 'colour'], ['transparent', 'transparent (PNG, SVG)']]);
+    bg.s.addEventListener('change', () => (colour.disabled = bg.s.value !== 'colour'));
+    this.el = h('div', { class: 'export-settings' },
+      h('div', { class: 'row' },
+        num('fps', 'Frames / s', '30', { min: 1, max: MAX_EXPORT_FPS, step: 'any' }),
+        num('seconds', 'Trial (s)', '4', { min: 0.1, max: MAX_TIMELINE_SECONDS, step: 'any' }),
+        h('label', { class: 'check' }, this.inPlace, ' in place (remove the travel)')),
+      h('div', { class: 'row' },
+        num('width', 'Width (px)', '640', { min: MIN_EXPORT_SIZE, max: MAX_EXPORT_SIZE, step: 2 }),
+        num('height', 'Height (px)', '360', { min: MIN_EXPORT_SIZE, max: MAX_EXPORT_SIZE, step: 2 }),
+        bg.wrap, colour,
+        select('camera', 'Camera', [['follow', 'follows (mean speed)'], ['fixed', 'fixed']]).wrap),
+      h('label', { class: 'field wide' }, h('span', { text: 'Format' }), this.format));
+    this.strobeEl = h('div', { class: 'row' },
+      num('strobe-count', 'Copies', '8', { min: 1, max: MAX_STROBE_COPIES, step: 1 }),
+      num('strobe-interval', 'Every (s)', '', { min: MIN_STROBE_INTERVAL, max: MAX_STROBE_INTERVAL, step: 'any', placeholder: 'spread' }));
+  }
+
+  /** Marks video choices this browser cannot encode as unavailable (listed, not selectable). */
+  markVideo(support: Map<string, boolean>): void {
+    for (const o of this.format.options) {
+      const ok = support.get(o.value);
+      if (ok === false) {
+        o.disabled = true;
+        o.textContent = `${VIDEO_CHOICES.find((v) => v.id === o.value)!.label}: not available in this browser`;
+      }
+    }
+  }
+
+  /** Sends a change of any field to `fn`. */
+  onChange(fn: (key: string) => void): void {
+    for (const [key, el] of Object.entries(this.inputs)) el.addEventListener('change', () => fn(key));
+    this.inPlace.addEventListener('change', () => fn('in-place'));
+  }
+
+  read(): Read {
+    const v = (k: string) => this.inputs[k].value.trim();
+    const number = (k: string, label: string, min: number, max: number, integer = false): number | string => {
+      const x = Number(v(k));
+      if (v(k) === '' || !Number.isFinite(x) || x < min || x > max || (integer && !Number.isInteger(x))) {
+        return `${label}: must be ${integer ? 'a whole number' : 'a number'} in [${min}, ${max}] (got "${v(k)}")`;
+      }
+      return x;
+    };
+    const fps = number('fps', 'frames / s', Number.MIN_VALUE, MAX_EXPORT_FPS);
+    if (typeof fps === 'string') return { ok: false, field: 'fps', message: fps.replace(String(Number.MIN_VALUE), '0') };
+    const seconds = number('seconds', 'trial', 0.1, MAX_TIMELINE_SECONDS);
+    if (typeof seconds === 'string') return { ok: false, field: 'seconds', message: seconds };
+    const width = number('width', 'width', MIN_EXPORT_SIZE, MAX_EXPORT_SIZE, true);
+    if (typeof width === 'string') return { ok: false, field: 'width', message: width };
+    const height = number('height', 'height', MIN_EXPORT_SIZE, MAX_EXPORT_SIZE, true);
+    if (typeof height === 'string') return { ok: false, field: 'height', message: height };
+    const count = number('strobe-count', 'copies', 1, MAX_STROBE_COPIES, true);
+    if (typeof count === 'string') return { ok: false, field: 'strobe-count', message: count };
+    let interval: number | null = null;
+    if (v('strobe-interval') !== '') {
+      const i = number('strobe-interval', 'strobe interval', MIN_STROBE_INTERVAL, MAX_STROBE_INTERVAL);
+      if (typeof i === 'string') return { ok: false, field: 'strobe-interval', message: i };
+      interval = i;
+    }
+    const background = v('background') === 'transparent' ? null : v('bg-colour');
+    return { ok: true, value: { fps, seconds, draw: { width, height, background }, camera: v('camera') as CameraMode, inPlace: this.inPlace.checked,
+      format: this.format.value, strobeCount: count, strobeInterval: interval } };
+  }
+}
