@@ -32,7 +32,8 @@ const viewPixels = (page: Page) => id(page, 'export-view').evaluate((c) => {
 });
 const differ = (a: number[], b: number[]) => a.reduce((n, v, i) => n + (v !== b[i] ? 1 : 0), 0);
 
-/** The columns of a PNG (decoded in the page by Chromium) holding the creature's colours. */
+/** The columns of a PNG (decoded in the page by Chromium) that hold anything but the white
+ *  background above the ground band (the strobe's ground line is at 88 % of the height). */
 async function creatureColumns(page: Page, png: Uint8Array): Promise<{ width: number; height: number; cols: boolean[]; opaque: number }> {
   return page.evaluate(async (b64) => {
     const data = Uint8Array.from(atob(b64), (c) => c.charCodeAt(0));
@@ -42,10 +43,11 @@ async function creatureColumns(page: Page, png: Uint8Array): Promise<{ width: nu
     const px = g.getImageData(0, 0, bmp.width, bmp.height).data;
     const cols = new Array<boolean>(bmp.width).fill(false);
     let opaque = 0;
+    const sky = Math.floor(bmp.height * 0.88) - 3;
     for (let i = 0; i < px.length; i += 4) {
-      const rgb = (px[i] << 16) | (px[i + 1] << 8) | px[i + 2];
       if (px[i + 3] > 0) opaque++;
-      if (rgb === 0x3f6fb5 || rgb === 0xd9822b) cols[(i / 4) % bmp.width] = true;
+      const away = 3 * 255 - px[i] - px[i + 1] - px[i + 2];
+      if (i / 4 < sky * bmp.width && away > 60) cols[(i / 4) % bmp.width] = true;
     }
     return { width: bmp.width, height: bmp.height, cols, opaque };
   }, Buffer.from(png).toString('base64'));
@@ -161,11 +163,13 @@ describe('Export panel', () => {
       expect([...png.slice(1, 4)].map((c) => String.fromCharCode(c)).join('')).toBe('PNG');
       const cols = await creatureColumns(page, png);
       expect([cols.width, cols.height]).toEqual([640, 360]);
-      let runs = 0;
-      cols.cols.forEach((on, x) => { if (on && !cols.cols[x - 1]) runs++; });
+      if (process.env.WINDUP_SCREENSHOTS === '1') await writeFile(SCREENSHOTS + 'export-strobe-cheetah.png', png);
+      expect(cols.opaque).toBe(640 * 360); // a white background, not a blank transparent picture
+      // Runs of covered columns (gaps under 8 px closed, as for the SVG's groups): one per copy.
+      let runs = 0, gap = Infinity;
+      cols.cols.forEach((on) => { if (on) { if (gap > 8) runs++; gap = 0; } else gap++; });
       expect(runs).toBe(6);
       for (const [a, b] of groups) expect(cols.cols.slice(Math.floor(a), Math.ceil(b) + 1).some(Boolean)).toBe(true);
-      if (process.env.WINDUP_SCREENSHOTS === '1') await writeFile(SCREENSHOTS + 'export-strobe-cheetah.png', png);
       await id(page, 'export-strobe-preview').scrollIntoViewIfNeeded();
       await page.screenshot({ path: SCREENSHOTS + 'app-export-strobe.png' });
       expect(app.problems).toEqual([]);
