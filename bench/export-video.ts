@@ -2,7 +2,8 @@
 // against real time (the issue's target: ≥ 4×). Builds and serves the app as the browser tests do,
 // loads the cheetah, and for each codec this Chromium can encode exports the whole 4-s trial at
 // 30 fps (121 frames) at 640×360 and 1280×720 through the panel itself, then prints frames,
-// seconds, × real time, kB and the main thread's longest task (PerformanceObserver 'longtask').
+// seconds, × real time, kB and the main thread's longest task (PerformanceObserver 'longtask'),
+// with the longest over 5 idle seconds first as the baseline, and the machine's load average.
 // Figures only; nothing is asserted.   npx tsx bench/export-video.ts [--codecs webm-vp9,webm-vp8]
 import type { Page } from 'playwright-core';
 import { launchBrowser } from '../tests/e2e/browser.ts';
@@ -14,6 +15,7 @@ const arg = (name: string, fallback: string) => {
 };
 const CODECS = arg('codecs', 'webm-vp9,webm-vp8,mp4-avc,webm-av1').split(',');
 const SIZES: [number, number][] = [[640, 360], [1280, 720]];
+const IDLE_MS = 5000;
 // A string, not a function: tsx would wrap inner functions in a helper the page does not have.
 const PROBE = `(() => { window.longTasks = []; new PerformanceObserver((l) => { for (const e of l.getEntries()) window.longTasks.push(e.duration); }).observe({ type: 'longtask' }); })()`;
 
@@ -42,13 +44,17 @@ try {
   await page.waitForFunction(() => window.windupApp!.doc().creature.name.toLowerCase() === 'cheetah');
   await page.getByTestId('export-tab').click();
   await page.waitForFunction(() => document.querySelector<HTMLInputElement>('[data-testid=export-scrub]')?.max === '120');
+  // The baseline: the page's longest task over a few idle seconds (panel open, nothing running).
+  await page.evaluate(() => { (window as unknown as { longTasks: number[] }).longTasks = []; });
+  await page.waitForTimeout(IDLE_MS);
+  const idleLongestTaskMs = Math.round(await page.evaluate(() => Math.max(0, ...(window as unknown as { longTasks: number[] }).longTasks)));
   const rows = [];
   for (const codec of CODECS) {
     const off = await page.locator(`[data-testid=export-format] option[value="${codec}"]`).evaluate((o) => (o as HTMLOptionElement).disabled);
     if (off) { rows.push({ codec, available: false }); continue; }
     for (const [w, h] of SIZES) rows.push(await exportOnce(page, codec, w, h));
   }
-  console.log(JSON.stringify({ chromium: browser.version(), cores: (await import('node:os')).cpus().length, rows }, null, 2));
+  console.log(JSON.stringify({ chromium: browser.version(), cores: (await import('node:os')).cpus().length, load: (await import('node:os')).loadavg().map((l) => +l.toFixed(1)), idleLongestTaskMs, rows }, null, 2));
 } finally {
   await browser.close();
   await served.close();

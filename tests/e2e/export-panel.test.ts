@@ -150,6 +150,18 @@ describe('Export panel', () => {
         expect(perf.longest).toBeLessThan(1000);
       }
 
+      // Cancel mid-video: the work stops, nothing is downloaded.
+      let downloads = 0;
+      page.on('download', () => downloads++);
+      await id(page, 'export-format').selectOption('webm-vp9');
+      await id(page, 'export-download').click();
+      await expect.poll(() => id(page, 'export-status').textContent()).toMatch(/^Encoding frame/);
+      await id(page, 'export-cancel').click();
+      await expect.poll(() => id(page, 'export-status').textContent()).toBe('Cancelled.');
+      await page.waitForTimeout(500);
+      expect(downloads).toBe(0);
+      await expect(id(page, 'export-cancel').isDisabled()).resolves.toBe(true);
+
       // Strobe: 6 copies 1 s apart from the loop's start; the SVG is the core's, the PNG shows 6 copies.
       await id(page, 'export-strobe-count').fill('6');
       await id(page, 'export-strobe-interval').fill('1');

@@ -45,8 +45,8 @@ export function initExportPanel(root: HTMLElement, ctx: { store: Store }): void 
   cancel.disabled = true;
   const scrubber = new Scrubber({
     scrub: (k) => { setLooping(false); drawScrub(k); },
-    markIn: (k) => setSpan(k / settings().fps, Math.max(span.to, k / settings().fps), null),
-    markOut: (k) => setSpan(Math.min(span.from, k / settings().fps), k / settings().fps, null),
+    markIn: (k) => setSpan(k / shownFps(), Math.max(span.to, k / shownFps()), null),
+    markOut: (k) => setSpan(Math.min(span.from, k / shownFps()), k / shownFps(), null),
   }, [view]);
   const record = button('Record what I see (real time)', 'export-record-live', () => document.querySelector<HTMLButtonElement>('[data-testid="record"]')?.click(),
     'A WebM of the live view as it plays, pushes and live edits included (Files & sharing → Record WebM); not frame-exact');
@@ -79,6 +79,8 @@ export function initExportPanel(root: HTMLElement, ctx: { store: Store }): void 
   let looping = false;
   let dirty = true;
 
+  /** The timeline's frame rate (the marks are its frames), whatever the fps field says now. */
+  const shownFps = () => timeline?.table.fps ?? 30;
   const files = (): Files => ({ creature: ctx.store.doc.creature, gait: ctx.store.doc.gait });
   const settings = (): Settings => {
     const r = form.read();
@@ -140,7 +142,7 @@ export function initExportPanel(root: HTMLElement, ctx: { store: Store }): void 
   /** The span's table (sampled in the worker once per span and settings). */
   async function spanTable(s: Settings): Promise<{ table: FrameTable; loop: LoopError; frameSpan: FrameSpan }> {
     const frameSpan = { fps: s.fps, from: span.from, to: span.to };
-    const key = JSON.stringify([frameSpan, s.inPlace, ctx.store.doc === timeline?.doc]);
+    const key = JSON.stringify([frameSpan, s.inPlace]); // a new document clears the cache (subscribe below)
     if (!spanCache || spanCache.key !== key) {
       const r = await client.run({ kind: 'span', files: files(), span: frameSpan, inPlace: s.inPlace });
       spanCache = { key, table: r.table, loop: r.loop };

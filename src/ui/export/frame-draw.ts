@@ -16,7 +16,7 @@ export type CameraMode = 'follow' | 'fixed';
 export class FrameDrawer {
   readonly model: Model;
   private readonly state: State;
-  private readonly scene: OffscreenCanvas | HTMLCanvasElement;
+  private scene: OffscreenCanvas | HTMLCanvasElement | null = null;
   private readonly linkBody: number[];
   private readonly jointBody: number[];
   private cam: Camera | null = null;
@@ -27,7 +27,6 @@ export class FrameDrawer {
     this.state = createState(this.model);
     this.linkBody = creature.links.map((l) => this.model.linkBody.get(l.name)!);
     this.jointBody = creature.joints.map((j) => this.model.jointBody.get(j.name)!);
-    this.scene = typeof OffscreenCanvas !== 'undefined' ? new OffscreenCanvas(draw.width, draw.height) : Object.assign(document.createElement('canvas'), { width: draw.width, height: draw.height });
     if (table.count > 0) {
       this.pose(0);
       this.cam = fitCamera(this.model, this.state, draw.width, draw.height);
@@ -68,6 +67,7 @@ export class FrameDrawer {
     const n = Math.max(1, this.table.count - 1);
     const shown: Camera = { ...cam, centreX: cam.centreX + (this.camera === 'follow' ? (this.travel * k) / n : 0) };
     // drawScene clears its canvas: it draws on a scratch canvas laid over the background.
+    this.scene ??= typeof OffscreenCanvas !== 'undefined' ? new OffscreenCanvas(width, height) : Object.assign(document.createElement('canvas'), { width, height });
     const sc = this.scene.getContext('2d') as CanvasRenderingContext2D;
     drawScene(sc, this.model, s, shown);
     ctx.clearRect(0, 0, width, height);
