@@ -189,4 +189,26 @@ describe('Export panel', () => {
       await app.close();
     }
   }, 300_000);
+
+  it('a chaotic gait: "Loop one cycle" says there is no seamless cycle and keeps the marked span', async () => {
+    const app = await openApp(ctx.browser(), ctx.url());
+    const { page } = app;
+    try {
+      await id(page, 'creature-select').selectOption({ label: 'bounder' });
+      await page.waitForFunction(() => window.windupApp!.doc().creature.name.toLowerCase() === 'bounder');
+      const value = await id(page, 'gait-select').locator('option').evaluateAll((os) => (os as HTMLOptionElement[]).find((o) => o.value.includes('bounder-chaotic'))!.value);
+      await id(page, 'gait-select').selectOption(value);
+      await page.waitForFunction(() => window.windupApp!.store.canUndo);
+      await id(page, 'export-tab').click();
+      await expect.poll(() => id(page, 'export-scrub').getAttribute('max'), { timeout: 30_000 }).toBe('120');
+      const before = await spanOf(page);
+      await id(page, 'export-cycle').click();
+      await expect.poll(() => id(page, 'export-cycle-status').getAttribute('data-found'), { timeout: 120_000 }).toBe('false');
+      expect(await id(page, 'export-cycle-status').textContent()).toMatch(/^No seamless cycle: no period found .*Exporting the marked span instead\.$/);
+      expect(await spanOf(page)).toEqual(before);
+      expect(app.problems).toEqual([]);
+    } finally {
+      await app.close();
+    }
+  }, 300_000);
 });
