@@ -3,9 +3,9 @@
 // MP4 by mediabunny. Frame k gets timestamp k/fps and duration 1/fps, so the file has exactly N
 // frames at the chosen rate however fast or slow this machine draws and encodes. mediabunny (one
 // well-kept, typed, dependency-free library for muxing and for reading back) replaces the two
-// retired webm-muxer / mp4-muxer packages by the same author. Runs on the page's thread in small
-// steps: the encoder works on its own threads, and each `add` awaits its back-pressure; the loop
-// yields to the page at least every YIELD_MS so that the progress bar and Cancel stay live.
+// retired webm-muxer / mp4-muxer packages by the same author. Runs in the video worker
+// (video-client.ts), or on the page's thread where there is none: each `add` awaits the encoder's
+// back-pressure, and the loop yields at least every YIELD_MS so that progress and Cancel stay live.
 import { BufferTarget, CanvasSource, canEncodeVideo, Mp4OutputFormat, Output, QUALITY_HIGH, WebMOutputFormat, } from 'mediabunny';
 import type { FrameDrawer } from './frame-draw.ts';
 import { VIDEO_CHOICES, type VideoChoice } from './video-choices.ts';
