@@ -3,6 +3,7 @@ import { decodeShare } from '../../formats/share-link.ts';
 import { titleOf } from '../sessions/autosave.ts';
 import { initAnalysisPanel } from '../analysis/analysis-panel.ts';
 import { initBuildPanel } from '../build/build-panel.ts';
+import { initExportPanel } from '../export/export-panel.ts';
 import { initCreaturePanel } from '../creature/creature-panel.ts';
 import { initFilesPanel } from '../files/files-panel.ts';
 import { initOptimisePanel, type OptimiseSettings } from '../optimise/optimise-panel.ts';
@@ -106,6 +107,7 @@ export function initPanels(ctx: AppContext, start: Startup, sessions: SessionMan
   initFilesPanel(files, ctx, settings);
   initAnalysisPanel(document.getElementById('panel-analysis')!, ctx);
   initBuildPanel(document.getElementById('panel-build')!, ctx, settings);
+  initExportPanel(document.getElementById('panel-export')!, ctx);
 
   // The autosave's notices sit under the error box (index.html is not ours to change).
   const notices = new Notices();
