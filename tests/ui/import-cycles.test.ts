@@ -1,5 +1,6 @@
 // src/ui has no import cycle, not even through `import type`: each part of the app can be read
 // (and changed) knowing only what it imports. A cycle here fails with the files that form it.
+import { existsSync } from 'node:fs';
 import { dirname, resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { read, rel, uiFiles } from './ui-source.ts';
@@ -48,7 +49,8 @@ describe('src/ui import graph', () => {
     const files = uiFiles();
     const inUi = new Set(files);
     const graph = new Map(files.map((f) => [f, importsOf(f).filter((t) => inUi.has(t))]));
-    const missing = files.flatMap((f) => [...importsOf(f), ...workersOf(f)].filter((t) => t.includes('/src/ui/') && !inUi.has(t)).map((t) => `${rel(f)} → ${rel(t)}`));
+    // A stylesheet a module imports is no edge of the graph, but it must exist.
+    const missing = files.flatMap((f) => [...importsOf(f), ...workersOf(f)].filter((t) => t.includes('/src/ui/') && !inUi.has(t) && !(t.endsWith('.css') && existsSync(t))).map((t) => `${rel(f)} → ${rel(t)}`));
     expect(missing, 'imports of src/ui files that do not exist').toEqual([]);
     expect(findCycles(graph).map((c) => c.map(rel).join(' → '))).toEqual([]);
   });
