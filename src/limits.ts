@@ -111,3 +111,13 @@ export const MAX_EXPORT_VALUES = 10_000_000;
 export const MAX_EXPORT_FPS = 1000;
 /** Control cycles a seamless loop may span (n periods chosen so n·period is a whole number of frames). */
 export const MAX_LOOP_CYCLES = 64;
+/** Drawn exports (Lottie, SVG, sprites, GIF): the picture's width and height in px (4096 is a 4K
+ *  frame's width); the pixels one raster export may draw in all (frames × width × height: 2.5e8 is
+ *  1085 frames of 640 × 360, a few seconds of the software rasteriser); a sprite sheet at most
+ *  MAX_SPRITE_SHEET_PX on a side (the texture size most GPUs take) and MAX_SPRITE_SHEET_PIXELS in
+ *  all (its RGBA buffer 128 MiB). */
+export const MIN_DRAW_PX = 16;
+export const MAX_DRAW_PX = 4096;
+export const MAX_RASTER_PIXELS = 250_000_000;
+export const MAX_SPRITE_SHEET_PX = 16_384;
+export const MAX_SPRITE_SHEET_PIXELS = 2 ** 25;
