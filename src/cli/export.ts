@@ -1,32 +1,38 @@
 // `windup export`: a gait's motion at an exact frame rate, for an animator's tools (issue 11):
-// BVH (Blender), keyframe CSV (the trace's columns) or JSON (the whole frame table), one span or
-// one seamless cycle, walking off or in place. Frames come from src/export (the same core the
-// app will use); the file is written whole or not at all (safe-write).
-import { MAX_DT, MAX_EXPORT_FPS, MAX_EXPORT_FRAMES, MAX_LOOP_CYCLES, MAX_TRIAL_SECONDS, MIN_DT } from '../limits.ts';
+// BVH (Blender), keyframe CSV (the trace's columns) or JSON (the whole frame table), or drawn:
+// Lottie, animated SVG, GIF, a sprite sheet (PNG + JSON atlas); one span or one seamless cycle,
+// walking off or in place. Frames and formats come from src/export (the registry the app uses);
+// the files are written whole or not at all (safe-write; the sprite sheet's two together).
+import { MAX_DRAW_PX, MAX_DT, MAX_EXPORT_FPS, MAX_EXPORT_FRAMES, MAX_LOOP_CYCLES, MAX_TRIAL_SECONDS, MIN_DRAW_PX, MIN_DT } from '../limits.ts';
 import { compile, compileGait } from '../sim/index.ts';
 import { findCycle, loopError, removeTravel, type CycleResult } from '../export/cycle.ts';
 import { ExportError, sampleFrames, type FrameSpan } from '../export/frames.ts';
-import { BROWSER_ONLY_FORMATS, DEFAULT_DRAW, EXPORT_FORMATS } from '../export/registry.ts';
-import { dtFlag, numberIn, parseFlags, positiveNumber, type FlagSpecs } from './args.ts';
+import { parseHexColour, type DrawOptions } from '../export/draw-style.ts';
+import { BROWSER_ONLY_FORMATS, DEFAULT_DRAW, EXPORT_FORMATS, type ExportInput } from '../export/registry.ts';
+import { dtFlag, integerIn, numberIn, parseFlags, positiveNumber, type FlagSpecs } from './args.ts';
 import { UserError } from './errors.ts';
 import { loadCreature, loadGait } from './simulate.ts';
-import { probeWritable, writeFileSafe } from './safe-write.ts';
+import { probeWritable, writeFilesSafe, type OutputFile } from './safe-write.ts';
 import { terminalSafe } from './terminal.ts';
 
 const FORMATS = [...EXPORT_FORMATS.keys()];
 type Format = string;
 /** Named by issue 11, not built yet: refused with a line that says so. */
-const COMING_FORMATS = ['lottie', 'svg', 'gif', 'sprites', 'strobe-svg'].filter((f) => !EXPORT_FORMATS.has(f));
+const COMING_FORMATS = ['strobe-svg'].filter((f) => !EXPORT_FORMATS.has(f));
+const coming = COMING_FORMATS.length ? `; ${COMING_FORMATS.join(', ')}: not yet` : '';
 const DEFAULT_FPS = 30;
 const DEFAULT_FROM = 0;
 const DEFAULT_TO = 4; // s: the whole default trial
 const SWITCHES = ['cycle', 'in-place'] as const;
 
-export const EXPORT_USAGE = `usage: windup export --creature FILE --gait FILE --format bvh|csv|json --out FILE
-         [--fps N] [--cycle | --from S --to S] [--in-place] [--dt S]
+export const EXPORT_USAGE = `usage: windup export --creature FILE --gait FILE --format ${FORMATS.join('|')} --out FILE
+         [--fps N] [--cycle | --from S --to S] [--in-place] [--dt S] [--width PX --height PX --background C]
 
   --format F     bvh (a BVH skeleton for Blender), csv (the columns of simulate --trace, one row per
-                 frame) or json (the whole frame table, units in its header); ${COMING_FORMATS.join(', ')}: not yet
+                 frame), json (the whole frame table, units in its header); drawn: lottie (Lottie
+                 JSON), svg (animated SVG), gif (animated GIF, at most 50 fps), sprites (a PNG sheet
+                 and its JSON atlas: --out sheet.png writes sheet.png and sheet.json); webm, mp4:
+                 video, in the app's Export panel only${coming}
   --fps N        frames per second, > 0 and ≤ ${MAX_EXPORT_FPS}, at most 1/dt (default ${DEFAULT_FPS})
   --from S       first frame's time, s (default ${DEFAULT_FROM}); --to S: last frame's time at most, s (default ${DEFAULT_TO});
                  both in [0, ${MAX_TRIAL_SECONDS}], at most ${MAX_EXPORT_FRAMES} frames
@@ -35,6 +41,8 @@ export const EXPORT_USAGE = `usage: windup export --creature FILE --gait FILE --
                  --from/--to instead and says so
   --in-place     remove the root's horizontal travel, linearly over the frames (a loop on the spot)
   --dt S         time step, s, in [${MIN_DT}, ${MAX_DT}] (default the creature's simulation.dt)
+  --width PX, --height PX   the drawn formats' picture, whole px in [${MIN_DRAW_PX}, ${MAX_DRAW_PX}] (default ${DEFAULT_DRAW.width} × ${DEFAULT_DRAW.height})
+  --background C #rrggbb or #rgb, or none for transparent (default ${DEFAULT_DRAW.background})
   --out FILE     the file written (whole or not at all)
 
 Frame k is the simulated state at the step nearest from + k/fps; its t is that step's exact time
@@ -43,13 +51,38 @@ Frame k is the simulated state at the step nearest from + k/fps; its t is that s
 const FLAGS: FlagSpecs = {
   creature: { required: true, value: 'FILE' },
   gait: { required: true, value: 'FILE' },
-  format: { required: true, value: 'bvh|csv|json' },
+  format: { required: true, value: FORMATS.join('|') },
   out: { required: true, value: 'FILE' },
   fps: { value: 'N' },
   from: { value: 'S' },
   to: { value: 'S' },
   dt: { value: 'S' },
+  width: { value: 'PX' },
+  height: { value: 'PX' },
+  background: { value: 'C' },
 };
+
+function drawFlags(f: Record<string, string | undefined>): DrawOptions {
+  const width = f.width !== undefined ? integerIn('width', f.width, MIN_DRAW_PX, MAX_DRAW_PX) : DEFAULT_DRAW.width;
+  const height = f.height !== undefined ? integerIn('height', f.height, MIN_DRAW_PX, MAX_DRAW_PX) : DEFAULT_DRAW.height;
+  let background = DEFAULT_DRAW.background;
+  if (f.background !== undefined) {
+    const b = f.background.trim();
+    if (b === 'none') background = null;
+    else if (parseHexColour(b)) background = b;
+    else throw new UserError(`--background: must be a colour #rrggbb or #rgb, or none (got "${f.background}")`);
+  }
+  return { width, height, background };
+}
+
+/** The files of one export: the sprite sheet's PNG and atlas (named after --out without its
+ *  .png/.json), or the one file at --out. */
+function outputFiles(format: Format, input: ExportInput, out: string): OutputFile[] {
+  const fmt = EXPORT_FORMATS.get(format)!;
+  if (!fmt.parts) return [{ path: out, data: fmt.encode(input) }];
+  const base = out.replace(/\.(png|json)$/i, '');
+  return fmt.parts(input, base).map((p) => ({ path: base + p.suffix, data: p.data }));
+}
 
 /** The bare switches (--cycle, --in-place) taken out of argv; the rest are --flag value pairs. */
 function takeSwitches(argv: readonly string[]): { rest: string[]; on: Set<string> } {
@@ -83,6 +116,7 @@ export interface ExportSummary {
   inPlace: boolean;
   cycle: CycleResult | null;
   loopError: { position: number; angleDeg: number; travel: number };
+  files?: string[]; // a several-file format: every file written
   note?: string;
 }
 
@@ -97,6 +131,7 @@ export function exportCommand(argv: readonly string[]): string {
   const creature = loadCreature(f.creature, '--creature');
   const gait = loadGait(f.gait, creature, '--gait');
   const dt = f.dt !== undefined ? dtFlag(f.dt) : creature.simulation.dt;
+  const draw = drawFlags(f);
   if (1 / fps < dt * (1 - 1e-12)) throw new UserError(`--fps: ${fps} fps is more than one frame per time step (dt ${dt} s); at most ${1 / dt}`);
   probeWritable(f.out);
 
@@ -130,9 +165,18 @@ export function exportCommand(argv: readonly string[]): string {
   }
   if (on.has('in-place')) removeTravel(table);
   const meta = { creature: creature.name, gait: f.gait, inPlace: on.has('in-place'), cycle };
-  const text = EXPORT_FORMATS.get(format)!.encode({ creature, table, meta, draw: DEFAULT_DRAW });
-  writeFileSafe(f.out, text);
+  let files: OutputFile[];
+  try {
+    files = outputFiles(format, { creature, table, meta, draw, loop: cycle?.found === true }, f.out);
+  } catch (e) {
+    // A drawn format's own limits (a GIF's fps, a sheet's size) name the flag to change.
+    if (e instanceof ExportError) throw new UserError((e.field ? '--' : '') + e.message);
+    throw e;
+  }
+  for (const file of files) if (file.path !== f.out) probeWritable(file.path);
+  writeFilesSafe(files);
   const summary: ExportSummary = { format, out: f.out, frames: table.count, fps, from: span.from, to: span.to, dt, inPlace: on.has('in-place'), cycle, loopError: loopError(table) };
+  if (files.length > 1) summary.files = files.map((x) => x.path);
   if (note) summary.note = note;
   return JSON.stringify(summary);
 }
