@@ -4,6 +4,7 @@ import { existsSync, mkdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { BVHLoader } from 'three/examples/jsm/loaders/BVHLoader.js';
+import { EXPORT_FORMATS } from '../../src/export/registry.ts';
 import { expectUserError, HOP, LUXO, readCsv, renamedLuxo, ROOT, tempDir, variant, windup } from './in-process.ts';
 
 const dir = tempDir('export');
@@ -69,13 +70,22 @@ describe('windup export', () => {
 
   it('bad settings exit 2 naming the flag', async () => {
     const out = join(dir, 'bad.csv');
-    for (const f of ['lottie', 'svg', 'gif', 'sprites', 'strobe-svg']) {
+    for (const f of ['strobe-svg'].filter((x) => !EXPORT_FORMATS.has(x))) {
       expectUserError(await exp('--format', f, '--out', out), `--format: ${f} is not available yet`);
     }
     for (const f of ['webm', 'mp4']) {
       expectUserError(await exp('--format', f, '--out', out), `--format: ${f} is video, encoded by the browser's WebCodecs: use the app's Export panel`);
     }
-    expectUserError(await exp('--format', 'obj', '--out', out), '--format: must be one of bvh, csv, json');
+    expectUserError(await exp('--format', 'obj', '--out', out), '--format: must be one of bvh, csv, json, lottie, svg, gif, sprites');
+    // The drawn formats' settings.
+    for (const v of ['15', '4097', '12.5', 'wide', '-1']) {
+      expectUserError(await exp('--format', 'gif', '--out', out, '--width', v), '--width: must be an integer in 16–4096');
+      expectUserError(await exp('--format', 'svg', '--out', out, '--height', v), '--height: must be an integer in 16–4096');
+    }
+    for (const v of ['red', '#12345', 'rgb(0,0,0)', '#ggg']) expectUserError(await exp('--format', 'lottie', '--out', out, '--background', v), '--background: must be a colour #rrggbb or #rgb, or none');
+    expectUserError(await exp('--format', 'gif', '--out', out, '--fps', '60'), '--fps: a GIF shows at most 50 frames per second');
+    expectUserError(await exp('--format', 'sprites', '--out', out, '--width', '4096', '--height', '4096'), '--width: 121 frames of 4096 × 4096 px make a');
+    expectUserError(await exp('--format', 'gif', '--out', out, '--fps', '50', '--to', '600', '--width', '1000'), '--width: 30001 frames of 1000 × 360 px are more than 250000000 pixels');
     expectUserError(await exp('--format', 'csv', '--out', out, '--fps', '0'), '--fps:');
     expectUserError(await exp('--format', 'csv', '--out', out, '--fps', '5000'), '--fps:');
     expectUserError(await exp('--format', 'csv', '--out', out, '--fps', '200', '--dt', '0.01'), '--fps: 200 fps is more than one frame per time step');
@@ -96,6 +106,33 @@ describe('windup export', () => {
     mkdirSync(folder);
     expectUserError(await exp('--format', 'csv', '--out', folder), 'cannot write');
     expect(existsSync(out)).toBe(false);
+  });
+
+  it('drawn formats: lottie and svg as one file each, gif, and sprites as FILE.png + FILE.json written together', async () => {
+    const lottie = join(dir, 'hop.lottie.json'), svg = join(dir, 'hop.svg'), gif = join(dir, 'hop.gif'), sheet = join(dir, 'hop-sheet.png');
+    const r = await exp('--format', 'lottie', '--cycle', '--in-place', '--width', '320', '--height', '200', '--background', 'none', '--out', lottie);
+    expect(r.code, r.err.join('\n')).toBe(0);
+    const l = JSON.parse(readFileSync(lottie, 'utf8')), summary = json(r);
+    expect([l.fr, l.w, l.h, l.op - l.ip]).toEqual([30, 320, 200, summary.frames - 1]); // a loop shows its closing frame once
+    expect(l.layers.some((x: { ln: string }) => x.ln === 'windup-background')).toBe(false);
+    expect((await exp('--format', 'svg', '--to', '1', '--background', '#abc', '--out', svg)).code).toBe(0);
+    expect(readFileSync(svg, 'utf8')).toMatch(/^<svg xmlns="http:\/\/www.w3.org\/2000\/svg" width="640" height="360"[^]*@keyframes w0[^]*fill="#abc"/);
+    expect((await exp('--format', 'gif', '--to', '0.5', '--width', '64', '--height', '48', '--out', gif)).code).toBe(0);
+    expect(readFileSync(gif).subarray(0, 6).toString()).toBe('GIF89a');
+    const s = await exp('--format', 'sprites', '--to', '0.5', '--width', '64', '--height', '48', '--out', sheet);
+    expect(s.code, s.err.join('\n')).toBe(0);
+    expect(json(s).files).toEqual([sheet, join(dir, 'hop-sheet.json')]);
+    const atlas = JSON.parse(readFileSync(join(dir, 'hop-sheet.json'), 'utf8'));
+    expect(atlas.meta.image).toBe('hop-sheet.png');
+    expect(Object.keys(atlas.frames)).toHaveLength(16);
+    expect(readFileSync(sheet).subarray(1, 4).toString()).toBe('PNG');
+  });
+
+  it('sprites: a sheet that cannot be written leaves neither file', async () => {
+    const folder = join(dir, 'taken.json');
+    mkdirSync(folder); // the atlas's name is a folder: the PNG must not be written either
+    expectUserError(await exp('--format', 'sprites', '--to', '0.2', '--width', '32', '--height', '32', '--out', join(dir, 'taken.png')), 'cannot write');
+    expect(existsSync(join(dir, 'taken.png'))).toBe(false);
   });
 
   it('a trial that blows up before the last frame: exit 2 naming the gait, no file', async () => {
