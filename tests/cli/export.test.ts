@@ -84,7 +84,7 @@ describe('windup export', () => {
     }
     for (const v of ['red', '#12345', 'rgb(0,0,0)', '#ggg']) expectUserError(await exp('--format', 'lottie', '--out', out, '--background', v), '--background: must be a colour #rrggbb or #rgb, or none');
     expectUserError(await exp('--format', 'gif', '--out', out, '--fps', '60'), '--fps: a GIF shows at most 50 frames per second');
-    expectUserError(await exp('--format', 'sprites', '--out', out, '--width', '4096', '--height', '4096'), '--width: 121 frames of 4096 × 4096 px make a');
+    expectUserError(await exp('--format', 'sprites', '--out', out, '--width', '1000', '--height', '1000'), '--width: 121 frames of 1000 × 1000 px make a');
     expectUserError(await exp('--format', 'gif', '--out', out, '--fps', '50', '--to', '600', '--width', '1000'), '--width: 30001 frames of 1000 × 360 px are more than 250000000 pixels');
     expectUserError(await exp('--format', 'csv', '--out', out, '--fps', '0'), '--fps:');
     expectUserError(await exp('--format', 'csv', '--out', out, '--fps', '5000'), '--fps:');
