@@ -3,6 +3,7 @@
 // ticks; the ground carries distance marks so that progress reads at a glance.
 import type { Model } from '../sim/model.ts';
 import type { State } from '../sim/state.ts';
+import { FRAGILE_COLOUR, GROUND_FILL, GROUND_LINE, LINK_COLOUR, OUTLINE_COLOUR, jointRadius, rodWidth } from '../export/draw-style.ts';
 
 export interface Camera {
   scale: number; // px per metre
@@ -39,7 +40,8 @@ export interface SceneExtras {
   forceScale?: number; // m per N for the arrows, default 0.5 × the creature's size per weight
 }
 
-const LINK = '#3f6fb5', FRAGILE = '#d9822b', OUTLINE = '#1d2f4d';
+// The colours and sizes the drawn exports use too (src/export/draw-style.ts), so they look alike.
+const LINK = LINK_COLOUR, FRAGILE = FRAGILE_COLOUR, OUTLINE = OUTLINE_COLOUR;
 
 export function drawScene(ctx: CanvasRenderingContext2D, m: Model, s: State, cam: Camera, extras: SceneExtras = {}): void {
   const { width, height } = ctx.canvas;
@@ -93,7 +95,7 @@ function drawLinks(ctx: CanvasRenderingContext2D, m: Model, s: State, cam: Camer
       ctx.stroke();
     } else {
       ctx.lineCap = 'round';
-      ctx.lineWidth = Math.max(3, 0.008 * cam.scale);
+      ctx.lineWidth = rodWidth(cam.scale);
       ctx.strokeStyle = ctx.fillStyle;
       ctx.beginPath();
       ctx.moveTo(X(ox), Y(oy));
@@ -110,7 +112,7 @@ function drawJoints(ctx: CanvasRenderingContext2D, m: Model, s: State, cam: Came
   ctx.lineWidth = 1.5;
   for (let b = 1; b < m.nBody; b++) {
     ctx.beginPath();
-    ctx.arc(X(x0 + s.px[b]), Y(y0 + s.py[b]), Math.max(3, 0.004 * cam.scale), 0, 2 * Math.PI);
+    ctx.arc(X(x0 + s.px[b]), Y(y0 + s.py[b]), jointRadius(cam.scale), 0, 2 * Math.PI);
     ctx.fill();
     ctx.stroke();
   }
@@ -190,9 +192,9 @@ function drawForceKey(ctx: CanvasRenderingContext2D, k: number, weight: number, 
 
 function drawGround(ctx: CanvasRenderingContext2D, cam: Camera, width: number, height: number,
   X: (x: number) => number, Y: (y: number) => number): void {
-  ctx.fillStyle = '#ece8df';
+  ctx.fillStyle = GROUND_FILL;
   ctx.fillRect(0, Y(0), width, height - Y(0));
-  ctx.strokeStyle = '#6b645a';
+  ctx.strokeStyle = GROUND_LINE;
   ctx.lineWidth = 1.5;
   ctx.beginPath();
   ctx.moveTo(0, Y(0));
