@@ -1,7 +1,10 @@
 // Export cost (issue 11: a 4-s gait at 30 fps in under 2 s for every non-video format): CPU
 // seconds of `windup export` in this process (module loading excluded), per shipped gait and
-// format, for the default span and for --cycle --in-place. Figures only: `npm run bench -- export`
-// or `npx tsx bench/export-speed.ts`.
+// format (the drawn ones at the default 640 × 360), for the default span and for --cycle
+// --in-place, and the file sizes (the sprite sheet's PNG and atlas together); then the size of a
+// 1-s in-place Lottie of the 7-link cheetah (issue 11: under 100 kB). A format that refuses a
+// setting (a long loop's sprite sheet past the sheet limit) is a row with its message. Figures
+// only: `npm run bench -- export` or `npx tsx bench/export-speed.ts`.
 import { mkdtempSync, rmSync, statSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
@@ -16,7 +19,7 @@ export async function exportSpeed(): Promise<Record<string, unknown>[]> {
   const rows: Record<string, unknown>[] = [];
   try {
     for (const [c, g] of GAITS) {
-      for (const format of ['bvh', 'csv', 'json']) {
+      for (const format of ['bvh', 'csv', 'json', 'lottie', 'svg', 'gif', 'sprites']) {
         for (const mode of [[], ['--cycle', '--in-place']]) {
           const out = join(dir, `${g}.${format}`);
           const argv = ['export', '--creature', join(ROOT, `public/creatures/${c}.json`), '--gait', join(ROOT, `public/gaits/${g}.json`),
@@ -25,14 +28,23 @@ export async function exportSpeed(): Promise<Record<string, unknown>[]> {
           const t0 = process.cpuUsage(), w0 = performance.now();
           const code = await main(argv, { out: (l) => lines.push(l), err: (l) => lines.push(l) });
           const cpu = process.cpuUsage(t0);
-          if (code !== 0) throw new Error(lines.join('\n'));
-          const s = JSON.parse(lines[0]);
-          rows.push({ gait: g, format, mode: mode.length ? 'cycle, in place' : '0–4 s', frames: s.frames, cpuSeconds: +((cpu.user + cpu.system) / 1e6).toFixed(3),
-            wallSeconds: +((performance.now() - w0) / 1000).toFixed(3), kB: +(statSync(out).size / 1024).toFixed(1),
+          const modeName = mode.length ? 'cycle, in place' : '0–4 s';
+          if (code !== 0) {
+            rows.push({ gait: g, format, mode: modeName, refused: lines.at(-1) });
+            continue;
+          }
+          const s = JSON.parse(lines.find((l) => l.startsWith('{'))!);
+          const bytes = ((s.files as string[] | undefined) ?? [out]).reduce((n, f) => n + statSync(f).size, 0);
+          rows.push({ gait: g, format, mode: modeName, frames: s.frames, cpuSeconds: +((cpu.user + cpu.system) / 1e6).toFixed(3),
+            wallSeconds: +((performance.now() - w0) / 1000).toFixed(3), kB: +(bytes / 1024).toFixed(1),
             loopError: mode.length ? { mm: +(s.loopError.position * 1e3).toFixed(4), deg: +s.loopError.angleDeg.toFixed(4) } : undefined });
         }
       }
     }
+    const lottie = join(dir, 'cheetah-1s.json'), lines: string[] = [];
+    await main(['export', '--creature', join(ROOT, 'public/creatures/cheetah.json'), '--gait', join(ROOT, 'public/gaits/cheetah-bound.json'),
+      '--format', 'lottie', '--from', '2', '--to', '3', '--in-place', '--out', lottie], { out: (l) => lines.push(l), err: (l) => lines.push(l) });
+    rows.push({ gait: 'cheetah-bound', format: 'lottie', mode: '1 s (2–3 s), in place', frames: JSON.parse(lines[0]).frames, kB: +(statSync(lottie).size / 1024).toFixed(1), targetKB: 100 });
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
