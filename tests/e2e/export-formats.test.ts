@@ -2,12 +2,14 @@
 // in lottie-web (its SVG renderer), the animated SVG plays by itself when opened as a file, and at
 // several frames every link (origin and tip) and joint is where the frame table, mapped through the
 // export's camera, says: within 1 px. Read from the players' own transforms (getCTM of lottie's
-// layer elements; the computed CSS transform of the SVG's groups at a set animation time).
-import { mkdtempSync, writeFileSync } from 'node:fs';
+// layer elements; the computed CSS transform of the SVG's groups at a set animation time). And the
+// drawn exports made in the page (bundled by Vite) are the very bytes Node makes.
+import { mkdtempSync, readFileSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath, pathToFileURL } from 'node:url';
 import type { Browser, Page } from 'playwright-core';
+import { build } from 'vite';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { findCycle } from '../../src/export/cycle.ts';
 import { sampleFrames } from '../../src/export/frames.ts';
@@ -142,4 +144,30 @@ describe('drawn exports in their real readers (Chromium)', () => {
     expect(p).toHaveLength(table.count);
     expect(Math.hypot(p[0].s[0] - p.at(-1).s[0], p[0].s[1] - p.at(-1).s[1])).toBeLessThan(0.05);
   });
+});
+
+describe('drawn exports are the same bytes in Chromium as in Node', () => {
+  it('lottie, svg, gif and sprites of the cheetah, made in the page from the same files', async () => {
+    const entry = fileURLToPath(new URL('./export-entry.ts', import.meta.url));
+    const built = await build({ configFile: false, logLevel: 'error', build: { write: false, minify: false, lib: { entry, formats: ['iife'], name: 'windupExport', fileName: () => 'export.js' } } });
+    const code = (Array.isArray(built) ? built[0] : built as { output: { code?: string }[] }).output[0].code!;
+    const root = fileURLToPath(new URL('../../public/', import.meta.url));
+    const creatureText = readFileSync(join(root, 'creatures/cheetah.json'), 'utf8'), gaitText = readFileSync(join(root, 'gaits/cheetah-bound.json'), 'utf8');
+    const draw = { width: 160, height: 90, background: '#ffffff' };
+    const { page, errors } = await newPage();
+    try {
+      await page.setContent('<!doctype html><body></body>');
+      await page.addScriptTag({ content: code });
+      const web = await page.evaluate(([c, g, d]) => (window as unknown as { windupExport: typeof import('./export-entry.ts') }).windupExport.drawnExports(c, g, 1, d), [creatureText, gaitText, draw] as const);
+      const { table, creature } = tableOf('cheetah', 'cheetah-bound', 30, 0, 1);
+      for (const id of ['lottie', 'svg', 'gif', 'sprites']) {
+        const data = EXPORT_FORMATS.get(id)!.encode({ creature, table, meta: {}, draw });
+        const node = Buffer.from(typeof data === 'string' ? new TextEncoder().encode(data) : data);
+        expect(Buffer.from(web[id]).equals(node), id).toBe(true);
+      }
+      expect(errors).toEqual([]);
+    } finally {
+      await page.close();
+    }
+  }, 120_000);
 });
