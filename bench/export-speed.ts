@@ -10,6 +10,10 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { main } from '../src/cli/main.ts';
+import { findCycle, loopError } from '../src/export/cycle.ts';
+import { sampleFrames } from '../src/export/frames.ts';
+import { loadCreature, loadGait } from '../src/cli/simulate.ts';
+import { compile, compileGait } from '../src/sim/index.ts';
 
 const ROOT = fileURLToPath(new URL('..', import.meta.url));
 const GAITS = [['luxo', 'luxo-hop'], ['cheetah', 'cheetah-bound'], ['bounder', 'bounder-bound'], ['snake', 'snake-wriggle']];
@@ -51,6 +55,26 @@ export async function exportSpeed(): Promise<Record<string, unknown>[]> {
   return rows;
 }
 
+/** cheetah-synth's loop (no whole number of frames fits its period-5 cycle, docs/export.md): the
+ *  loop error of the same N frames started at 24 phases across one control cycle instead of at the
+ *  section sample, each still frame k = the state at from + k/fps. Evidence for a fix in cycle.ts. */
+export function loopPhase(): Record<string, unknown> {
+  const creature = loadCreature(join(ROOT, 'public/creatures/cheetah.json'), '--creature'), model = compile(creature);
+  const s = { creature, model, ctrl: compileGait(model, loadGait(join(ROOT, 'public/gaits/cheetah-synth.json'), creature, '--gait')) };
+  const fps = 30, c = findCycle(s.model, s.ctrl, fps);
+  if (!c.found) return { gait: 'cheetah-synth', reason: c.reason };
+  const controlCycle = (c.to - c.from) / c.cycles, dt = s.model.dt, tries: { offsetS: number; mm: number; deg: number }[] = [];
+  for (let j = 0; j < 24; j++) {
+    const from = Math.round((c.from + (j / 24) * controlCycle) / dt) * dt;
+    const e = loopError(sampleFrames(s.creature, s.model, s.ctrl, { fps, from, to: from + c.frames / fps }));
+    tries.push({ offsetS: +(from - c.from).toFixed(4), mm: +(e.position * 1e3).toFixed(3), deg: +e.angleDeg.toFixed(3) });
+  }
+  const score = (t: { mm: number; deg: number }) => Math.max(t.mm / 1, t.deg / 0.5);
+  const best = tries.reduce((a, b) => (score(b) < score(a) ? b : a));
+  return { gait: 'cheetah-synth', frames: c.frames, atSection: tries[0], best, withinBound: tries.filter((t) => score(t) <= 1).length, of: tries.length };
+}
+
 if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
   for (const r of await exportSpeed()) console.log(JSON.stringify(r));
+  console.log(JSON.stringify(loopPhase()));
 }

@@ -3,7 +3,7 @@ import { simSpeed } from './sim-speed.ts';
 import { dtStudy } from './dt-study.ts';
 import { searchSpeed } from './search-speed.ts';
 import { ensembleCost, fig6Ensemble, gaitStandardErrors } from './ensemble.ts';
-import { exportSpeed } from './export-speed.ts';
+import { exportSpeed, loopPhase } from './export-speed.ts';
 
 const which = process.argv[2] ?? 'all';
 const out: Record<string, unknown> = { node: process.version, date: new Date().toISOString() };
@@ -18,5 +18,8 @@ if (which === 'all' || which === 'ensemble' || which === 'ensemble-quick') {
     ...(quick ? {} : { fig6AtDt1e4: await fig6Ensemble(1) }),
   };
 }
-if (which === 'all' || which === 'export') out.exportSpeed = await exportSpeed();
+if (which === 'all' || which === 'export') {
+  out.exportSpeed = await exportSpeed();
+  out.exportLoopPhase = loopPhase();
+}
 console.log(JSON.stringify(out, null, 2));
