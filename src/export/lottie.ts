@@ -41,12 +41,12 @@ function linkShapes(sc: DrawScene, i: number): unknown[] {
 /** Keyframes of one link: position [x, y] and rotation (°) at every frame. */
 function linkMotion(sc: DrawScene, i: number): Record<string, unknown> {
   const nL = sc.links.length, p: unknown[] = [], r: unknown[] = [];
+  if (sc.count === 1) return { p: fixed([r2(sc.x[i]), r2(sc.y[i])]), r: fixed(r2(sc.rotDeg[i])) };
   for (let k = 0; k < sc.count; k++) {
     const at = k * nL + i, last = k === sc.count - 1;
     p.push(last ? { t: k, s: [r2(sc.x[at]), r2(sc.y[at])] } : { t: k, s: [r2(sc.x[at]), r2(sc.y[at])], i: LINEAR_IN, o: LINEAR_OUT });
     r.push(last ? { t: k, s: [r2(sc.rotDeg[at])] } : { t: k, s: [r2(sc.rotDeg[at])], i: LINEAR_IN_1, o: LINEAR_OUT_1 });
   }
-  if (sc.count === 1) return { p: fixed([r2(sc.x[i]), r2(sc.y[i])]), r: fixed(r2(sc.rotDeg[i])) };
   return { p: { a: 1, k: p }, r: { a: 1, k: r } };
 }
 
