@@ -61,8 +61,6 @@ const FORMAT_LIST: ExportFormat[] = [
   { id: 'bvh', label: 'BVH skeleton (Blender)', ext: 'bvh', mime: 'text/plain', encode: (i) => framesBvh(i.table) },
   { id: 'csv', label: 'Keyframes CSV (simulate --trace columns)', ext: 'csv', mime: 'text/csv', encode: (i) => framesCsv(i.table) },
   { id: 'json', label: 'Keyframes JSON (frame table)', ext: 'json', mime: 'application/json', encode: (i) => framesJson(i.table, i.meta) },
-  // Every frame of the table is one copy: sample it at the copies' times (strobe.ts strobeSpan).
-  { id: 'strobe-svg', label: 'Strobe / film strip SVG (copies along the path)', ext: 'svg', mime: 'image/svg+xml', encode: (i) => strobeSvg(i.creature, i.table, i.draw) },
   { id: 'lottie', label: 'Lottie JSON (After Effects, web players)', ext: 'json', mime: 'application/json', drawn: true, encode: (i) => framesLottie(i.table, i.creature, i.draw, i.loop) },
   { id: 'svg', label: 'Animated SVG (plays in a browser)', ext: 'svg', mime: 'image/svg+xml', drawn: true, encode: (i) => framesSvg(i.table, i.creature, i.draw) },
   { id: 'gif', label: 'Animated GIF', ext: 'gif', mime: 'image/gif', drawn: true, encode: (i) => framesGif(i.table, i.creature, i.draw, i.loop) },
@@ -70,6 +68,8 @@ const FORMAT_LIST: ExportFormat[] = [
     id: 'sprites', label: 'Sprite sheet PNG + JSON atlas (Phaser, PixiJS)', ext: 'png', mime: 'image/png', drawn: true,
     encode: (i) => spriteParts(i, i.creature.name)[0].data, parts: spriteParts,
   },
+  // Every frame of the table is one copy: sample it at the copies' times (strobe.ts strobeSpan).
+  { id: 'strobe-svg', label: 'Strobe / film strip SVG (copies along the path)', ext: 'svg', mime: 'image/svg+xml', encode: (i) => strobeSvg(i.creature, i.table, i.draw) },
 ];
 
 /** Formats that need the browser (WebCodecs): the CLI refuses them with a line that says so. */

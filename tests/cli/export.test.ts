@@ -73,7 +73,7 @@ describe('windup export', () => {
     for (const f of ['webm', 'mp4']) {
       expectUserError(await exp('--format', f, '--out', out), `--format: ${f} is video, encoded by the browser's WebCodecs: use the app's Export panel`);
     }
-    expectUserError(await exp('--format', 'obj', '--out', out), '--format: must be one of bvh, csv, json, lottie, svg, gif, sprites');
+    expectUserError(await exp('--format', 'obj', '--out', out), '--format: must be one of bvh, csv, json, lottie, svg, gif, sprites, strobe-svg');
     // The drawn formats' settings.
     for (const v of ['15', '4097', '12.5', 'wide', '-1']) {
       expectUserError(await exp('--format', 'gif', '--out', out, '--width', v), '--width: must be an integer in 16–4096');
