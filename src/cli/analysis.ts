@@ -104,7 +104,7 @@ function sweepSeries(r: SweepResult, share: string) {
 export interface SweepSettings { param: string; from: number; to: number; steps: number; share: string[] | null; duration: number; dt: number | null; members: number }
 
 export const SWEEP_FLAGS = { ...COMMON, param: { required: true, value: 'PATH' }, from: { required: true, value: 'A' }, to: { required: true, value: 'B' },
-  steps: { value: 'N' }, share: { value: 'J1,J2' }, duration: { value: 'S' }, workers: { value: 'W' }, members: { value: 'M' }, shard: { value: 'I/N' } };
+  steps: { value: 'N' }, share: { value: 'J1,J2' }, duration: { value: 'S' }, workers: { value: 'W' }, members: { value: 'M' }, shard: { value: 'I/N' }, shards: { value: 'N' } };
 
 /** The flags' settings, checked against the files; `values` are the parameter values in order. */
 export function sweepPlan(f: ParsedFlags, files: Files) {
@@ -132,7 +132,7 @@ export const SWEEP_OUTPUTS = ['sweep.csv', 'sweep.svg'];
 
 export async function sweepCommand(argv: readonly string[]): Promise<string> {
   const f = parseFlags(argv, SWEEP_FLAGS);
-  const shard = shardOf(f.shard);
+  const shard = shardOf(f.shard, f.shards);
   const workers = workersOf(f.workers);
   const { files, text } = loadFilesText(f.creature, f.gait);
   const plan = sweepPlan(f, files);
@@ -260,7 +260,7 @@ ${SHARD_USAGE}`;
 export interface BifurcationSettings { param: string; from: number; to: number; steps: number; cycles: number; transient: number; variable: string; dt: number | null }
 
 export const BIFURCATION_FLAGS = { ...COMMON, param: { required: true, value: 'PATH' }, from: { required: true, value: 'A' }, to: { required: true, value: 'B' },
-  steps: { value: 'N' }, cycles: { value: 'N' }, transient: { value: 'N' }, var: { value: 'VAR' }, workers: { value: 'W' }, shard: { value: 'I/N' } };
+  steps: { value: 'N' }, cycles: { value: 'N' }, transient: { value: 'N' }, var: { value: 'VAR' }, workers: { value: 'W' }, shard: { value: 'I/N' }, shards: { value: 'N' } };
 
 export function bifurcationPlan(f: ParsedFlags, files: Files) {
   checkPath(files, f.param);
@@ -288,7 +288,7 @@ export const BIFURCATION_OUTPUTS = ['bifurcation.csv', 'bifurcation.svg'];
 
 export async function bifurcationCommand(argv: readonly string[]): Promise<string> {
   const f = parseFlags(argv, BIFURCATION_FLAGS);
-  const shard = shardOf(f.shard);
+  const shard = shardOf(f.shard, f.shards);
   const workers = workersOf(f.workers);
   const { files, text } = loadFilesText(f.creature, f.gait);
   const plan = bifurcationPlan(f, files);

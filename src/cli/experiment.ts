@@ -5,61 +5,95 @@ import { APP_VERSION } from '../version.ts';
 import path from 'node:path';
 import { bandAcrossRuns } from '../charts/quantiles.ts';
 import { lineChartSvg, type Series } from '../charts/line-chart-svg.ts';
-import { experimentSettings, experimentSpec, runExperiment, type ExperimentResult } from '../search/experiments.ts';
+import { assembleExperiment, experimentRuns, experimentSettings, experimentSpec, type ExperimentResult, type RunPart } from '../search/experiments.ts';
 import { DEFAULT_ENSEMBLE, MAX_MEMBERS } from '../search/evaluation.ts';
 import { createInlineEvaluator } from '../search/evaluator.ts';
 import { createNodePool } from '../search/node-pool.ts';
 import { csvRow } from '../formats/csv.ts';
 import { MAX_CLI_RUNS, MAX_CLI_TRIALS, MAX_SEED } from '../limits.ts';
-import { checkTrialSteps, dtFlag, integerIn, parseFlags, workersFlag } from './args.ts';
+import { checkTrialSteps, dtFlag, integerIn, parseFlags, workersFlag, type ParsedFlags } from './args.ts';
+import type { CreatureFile } from '../formats/types.ts';
+import { parseCreatureText } from '../formats/index.ts';
+import { readInputText } from './read-input.ts';
+import { shardFileName, shardIndices, shardOf, writeShard, SHARD_USAGE } from './shard.ts';
 import { UserError } from './errors.ts';
 import { probeWritable, writeFilesSafe } from './safe-write.ts';
 import { allFailedError, tallied } from './failure-count.ts';
 import { shippedCreaturePath } from './shipped.ts';
-import { loadCreature } from './simulate.ts';
+import { unwrap } from './simulate.ts';
 import { progressLine } from './progress.ts';
 import { TRANSITIONS_USAGE, transitionsCommand } from './experiment-transitions.ts';
 
 export const EXPERIMENT_USAGE = `usage: windup experiment fig6|fig7 [--out DIR] [--workers W] [--seed N] [--dt S] [--extras on|off] [--runs R] [--trials N] [--creature FILE]
-         [--objective single|ensemble] [--ensemble M]
+         [--objective single|ensemble] [--ensemble M] [--shard I/N]
 Defaults: --out . (the current directory; the CSV, SVG and JSON are written all or none), one worker per core, seed 1, the creature's dt (1e-4 s; each run's final best is re-scored at dt/4
 and the agreement reported), the optimisers beyond the paper as extra lines, the paper's runs and trials
 (fig6: 6 × 500, fig7: 12 × 500), the bounder, objective single (the paper's one nominal trial; ensemble: the mean
 over M = ${DEFAULT_ENSEMBLE.members} perturbed starts with racing, as synth's default).
+${SHARD_USAGE} A shard computes runs, not values.
 ${TRANSITIONS_USAGE}`;
 
-export async function experimentCommand(argv: readonly string[]): Promise<string> {
-  const [name, ...rest] = argv;
-  if (name === 'transitions') return transitionsCommand(rest);
-  if (name !== 'fig6' && name !== 'fig7') throw new UserError(`experiment: expected fig6, fig7 or transitions (got ${name === undefined ? 'nothing' : `"${name}"`})`);
-  const f = parseFlags(rest, {
-    out: { value: 'DIR' }, workers: { value: 'W' }, seed: { value: 'N' }, dt: { value: 'S' }, extras: { value: 'on|off' },
-    runs: { value: 'R' }, trials: { value: 'N' }, creature: { value: 'FILE' }, objective: { value: 'single|ensemble' }, ensemble: { value: 'M' },
-  });
+export const EXPERIMENT_FLAGS = {
+  out: { value: 'DIR' }, workers: { value: 'W' }, seed: { value: 'N' }, dt: { value: 'S' }, extras: { value: 'on|off' },
+  runs: { value: 'R' }, trials: { value: 'N' }, creature: { value: 'FILE' }, objective: { value: 'single|ensemble' }, ensemble: { value: 'M' },
+  shard: { value: 'I/N' }, shards: { value: 'N' },
+};
+
+/** An experiment's settings: every flag that changes its results, normalised (what a shard file records). */
+export interface ExperimentSettings {
+  name: 'fig6' | 'fig7'; seed: number; dt: number | null; extras: boolean; runs: number; trials: number; objective: 'single' | 'ensemble'; members: number;
+}
+
+/** The flags' settings, checked against the creature (as the command and a merge both read them). */
+export function experimentPlan(name: 'fig6' | 'fig7', f: ParsedFlags, creature: CreatureFile) {
   if (f.objective && f.objective !== 'single' && f.objective !== 'ensemble') throw new UserError(`--objective: must be single or ensemble (got "${f.objective}")`);
-  const objective = f.objective === 'ensemble' ? 'ensemble' : 'single';
+  const objective: 'single' | 'ensemble' = f.objective === 'ensemble' ? 'ensemble' : 'single';
   if (f.ensemble && objective !== 'ensemble') throw new UserError('--ensemble: needs --objective ensemble');
   const members = f.ensemble ? integerIn('ensemble', f.ensemble, 1, MAX_MEMBERS) : DEFAULT_ENSEMBLE.members;
   if (f.extras && f.extras !== 'on' && f.extras !== 'off') throw new UserError(`--extras: must be on or off (got "${f.extras}")`);
   const seed = f.seed ? integerIn('seed', f.seed, 1, MAX_SEED) : 1;
   const dtFlagValue = f.dt ? dtFlag(f.dt) : undefined;
-  const workers = f.workers ? workersFlag(f.workers) : undefined;
   const spec = experimentSpec(name, f.extras !== 'off');
   if (f.runs) spec.runs = integerIn('runs', f.runs, 1, MAX_CLI_RUNS);
   if (f.trials) spec.trials = integerIn('trials', f.trials, 1, MAX_CLI_TRIALS);
-  const creature = loadCreature(f.creature ?? shippedCreaturePath('bounder')!, '--creature');
   const dt = dtFlagValue ?? creature.simulation.dt; // the accurate step (docs/physics.md), not a faster one
-  const settings = experimentSettings(creature, seed, dt, objective, members);
+  const base = experimentSettings(creature, seed, dt, objective, members);
   // Each run's best is re-scored at dt/4: that trial too must stay within the step ceiling.
-  checkTrialSteps(settings.trial.duration ?? 4, dt, f.dt ? '--dt' : '--creature (its simulation.dt)', 4);
-  const job = { creature, space: settings.space, trial: settings.trial };
+  checkTrialSteps(base.trial.duration ?? 4, dt, f.dt ? '--dt' : '--creature (its simulation.dt)', 4);
+  const settings: ExperimentSettings = { name, seed, dt: dtFlagValue ?? null, extras: f.extras !== 'off', runs: spec.runs, trials: spec.trials, objective,
+    members: objective === 'ensemble' ? members : DEFAULT_ENSEMBLE.members };
+  return { settings, spec, base, objective, members };
+}
+
+/** The flags that give `s` back through experimentPlan (a merge re-checks the settings it reads). */
+export function experimentFlags(s: ExperimentSettings): ParsedFlags {
+  return { seed: String(s.seed), extras: s.extras ? 'on' : 'off', runs: String(s.runs), trials: String(s.trials), objective: String(s.objective),
+    ...(s.objective === 'ensemble' ? { ensemble: String(s.members) } : {}), ...(s.dt === null ? {} : { dt: String(s.dt) }) };
+}
+
+export const experimentOutputs = (name: string) => ['csv', 'svg', 'json'].map((ext) => `${name}.${ext}`);
+
+export async function experimentCommand(argv: readonly string[]): Promise<string> {
+  const [name, ...rest] = argv;
+  if (name === 'transitions') return transitionsCommand(rest);
+  if (name !== 'fig6' && name !== 'fig7') throw new UserError(`experiment: expected fig6, fig7 or transitions (got ${name === undefined ? 'nothing' : `"${name}"`})`);
+  const f = parseFlags(rest, EXPERIMENT_FLAGS);
+  const shard = shardOf(f.shard, f.shards);
+  const workers = f.workers ? workersFlag(f.workers) : undefined;
+  const creatureFile = f.creature ?? shippedCreaturePath('bounder')!;
+  const creatureText = readInputText(creatureFile, '--creature');
+  const creature = unwrap(creatureFile, parseCreatureText(creatureText));
+  const { settings, spec, base, objective, members } = experimentPlan(name, f, creature);
+  const job = { creature, space: base.space, trial: base.trial };
   const dir = f.out ?? '.';
-  for (const ext of ['csv', 'svg', 'json']) probeWritable(path.join(dir, `${name}.${ext}`));
+  for (const file of shard ? [shardFileName(shard)] : experimentOutputs(name)) probeWritable(path.join(dir, file));
   const { ev, tally } = tallied(workers === 0 ? createInlineEvaluator(job) : createNodePool(job, workers ? { workers } : {}));
   const progress = progressLine(process.stderr);
-  let result: ExperimentResult;
+  const only = shard ? shardIndices(spec.runs, shard) : undefined;
+  const t0 = performance.now();
+  let parts: RunPart[];
   try {
-    result = await runExperiment(ev, creature, spec, settings, { onProgress: (d, t) => progress(`experiment ${name}`, d, t) })
+    parts = await experimentRuns(ev, creature, spec, base, { only, onProgress: (d, t) => progress(`experiment ${name}`, d, t) })
       .catch((e: unknown) => {
         progress.end();
         throw allFailedError(`experiment ${name}`, tally, e);
@@ -68,9 +102,23 @@ export async function experimentCommand(argv: readonly string[]): Promise<string
   } finally {
     await ev.close();
   }
-  const files = writeExperiment(dir, result, creature.name, seed);
-  return JSON.stringify({ experiment: name, creature: creature.name, seconds: +result.seconds.toFixed(2), trials: result.trials,
-    trialsPerSecond: +(result.trials / result.seconds).toFixed(1), workers: ev.workers, objective, members: objective === 'ensemble' ? members : 1,
+  const seconds = (performance.now() - t0) / 1000;
+  if (shard) {
+    // A search's best point is not needed by any output: the file keeps scores only.
+    const rows = parts.map((p) => ({ ...p, lines: p.lines.map((l) => ({ ...l, result: { ...l.result, best: { score: l.result.best.score } } })) }));
+    return writeShard(dir, { command: 'experiment', settings, shard, text: { creature: creatureText, gait: '' }, indices: only!, nominal: null, rows,
+      run: { seconds, workers: ev.workers } });
+  }
+  const result = assembleExperiment(creature, spec, base, parts, seconds);
+  return writeExperimentAll(dir, result, creature.name, settings, ev.workers, objective, members);
+}
+
+/** The CSV, SVG and JSON and the summary from the whole result (one run's or a merge's). */
+export function writeExperimentAll(dir: string, result: ExperimentResult, creatureName: string, s: ExperimentSettings, workers: number,
+  objective: 'single' | 'ensemble', members: number): string {
+  const files = writeExperiment(dir, result, creatureName, s.seed);
+  return JSON.stringify({ experiment: s.name, creature: creatureName, seconds: +result.seconds.toFixed(2), trials: result.trials,
+    trialsPerSecond: +(result.trials / result.seconds).toFixed(1), workers, objective, members: objective === 'ensemble' ? members : 1,
     steps: result.steps, dtCheck: result.dtCheck, final: finalTable(result), files });
 }
 

@@ -13,7 +13,8 @@ import { BIFURCATION_OUTPUTS, SWEEP_OUTPUTS, bifurcationFlags, bifurcationPlan, 
 import { filesFromText, outputDir, probeOutputs } from './analysis-io.ts';
 import { fsReason, UserError } from './errors.ts';
 import { readInputText } from './read-input.ts';
-import { SHARD_FORMAT, decodeNumber, inputsHash, shardIndices, type ShardFile } from './shard.ts';
+import { SHARD_COMMANDS, SHARD_FORMAT, decodeNumber, inputsHash, shardIndices, type ShardFile } from './shard.ts';
+import { mergeExperiment } from './merge-experiment.ts';
 
 export const MERGE_USAGE = `usage: windup merge DIR… --out DIR [--list-missing]
 Reads every shard-I-of-N.json in the DIRs (the --out folders of windup sweep|bifurcation --shard I/N), checks they are one job
@@ -76,7 +77,7 @@ function readShard(file: string, budget: { left: number }): ShardFile {
   }
   const bad = (what: string) => new UserError(`merge: ${file}: ${what}`);
   if (j === null || typeof j !== 'object' || j.format !== SHARD_FORMAT) throw bad(`not a shard file (format must be "${SHARD_FORMAT}")`);
-  if (j.command !== 'sweep' && j.command !== 'bifurcation') throw bad('command: must be "sweep" or "bifurcation"');
+  if (!SHARD_COMMANDS.includes(j.command)) throw bad(`command: must be one of ${SHARD_COMMANDS.join(', ')}`);
   if (!(isInt(j.of) && j.of >= 1 && j.of <= MAX_SHARDS && isInt(j.shard) && j.shard < j.of)) throw bad(`shard, of: must be 0 ≤ shard < of ≤ ${MAX_SHARDS}`);
   const m = SHARD_NAME.exec(path.basename(file))!;
   if (Number(m[1]) !== j.shard || Number(m[2]) !== j.of) throw bad(`holds shard ${j.shard} of ${j.of}, not what its name says`);
@@ -132,6 +133,7 @@ function writeMerged(shards: { file: string; s: ShardFile }[], dir: string): str
   if (typeof first.s.creature !== 'string' || typeof first.s.gait !== 'string') throw new UserError(`merge: ${first.file}: creature, gait: must be the input texts`);
   const text = { creature: first.s.creature, gait: first.s.gait };
   if (inputsHash(command, settings, text) !== first.s.inputsHash) throw new UserError(`merge: ${first.file}: inputsHash does not match its settings and inputs`);
+  if (command === 'experiment') return mergeExperiment(shards, text.creature, dir);
   const files = filesFromText(text.creature, text.gait, `${first.file}: creature`, `${first.file}: gait`);
   const again = <T>(f: () => T): T => {
     try {

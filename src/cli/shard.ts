@@ -12,11 +12,13 @@ import { UserError } from './errors.ts';
 export interface Shard { index: number; count: number }
 
 export const SHARD_FORMAT = 'windup-shard/1';
-export type ShardCommand = 'sweep' | 'bifurcation';
+export type ShardCommand = 'sweep' | 'bifurcation' | 'experiment' | 'synth';
+export const SHARD_COMMANDS: readonly ShardCommand[] = ['sweep', 'bifurcation', 'experiment', 'synth'];
 
-export const SHARD_USAGE = `--shard I/N (0 ≤ I < N ≤ ${MAX_SHARDS}): compute only the values k with k mod N = I and write them to
+export const SHARD_USAGE = `--shard I/N (0 ≤ I < N ≤ ${MAX_SHARDS}): compute only the items k with k mod N = I and write them to
 shard-I-of-N.json in --out (put the shards together with windup merge). Without --shard, a Slurm array task is a shard
-when SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT are set: I = SLURM_ARRAY_TASK_ID − SLURM_ARRAY_TASK_MIN (0 if unset), N = the count.`;
+when SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT are set: I = SLURM_ARRAY_TASK_ID − SLURM_ARRAY_TASK_MIN (0 if unset), N = the count;
+a Kubernetes Indexed Job's pod when JOB_COMPLETION_INDEX is set: I = JOB_COMPLETION_INDEX, N = --shards N or WINDUP_SHARDS.`;
 
 const INDEX = /^\d{1,9}$/;
 
@@ -28,18 +30,29 @@ function shardFrom(i: string, n: string, what: string): Shard {
   return { index, count };
 }
 
-/** --shard I/N, else the Slurm array task's own index and count, else no shard (the whole job). */
-export function shardOf(text: string | undefined, env: NodeJS.ProcessEnv = process.env): Shard | undefined {
+/** --shard I/N, else the Slurm array task's own index and count, else a Kubernetes Indexed Job's
+ *  JOB_COMPLETION_INDEX with N from --shards (or WINDUP_SHARDS), else no shard (the whole job). */
+export function shardOf(text: string | undefined, shards?: string, env: NodeJS.ProcessEnv = process.env): Shard | undefined {
   if (text !== undefined) {
+    if (shards !== undefined) throw new UserError('--shards: only with JOB_COMPLETION_INDEX, not with --shard I/N (which names N itself)');
     const m = /^([^/]*)\/([^/]*)$/.exec(text.trim());
     if (!m) throw new UserError(`--shard: must be I/N with 0 ≤ I < N ≤ ${MAX_SHARDS} (got ${text})`);
     return shardFrom(m[1], m[2], '--shard');
   }
   const id = env.SLURM_ARRAY_TASK_ID, count = env.SLURM_ARRAY_TASK_COUNT;
-  if (id === undefined || count === undefined) return undefined;
-  const min = env.SLURM_ARRAY_TASK_MIN ?? '0';
-  const index = INDEX.test(id) && INDEX.test(min) ? String(Number(id) - Number(min)) : id;
-  return shardFrom(index, count, 'SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT');
+  if (id !== undefined && count !== undefined) {
+    const min = env.SLURM_ARRAY_TASK_MIN ?? '0';
+    const index = INDEX.test(id) && INDEX.test(min) ? String(Number(id) - Number(min)) : id;
+    return shardFrom(index, count, 'SLURM_ARRAY_TASK_ID/SLURM_ARRAY_TASK_COUNT');
+  }
+  const k8s = env.JOB_COMPLETION_INDEX;
+  if (k8s !== undefined) {
+    const n = shards ?? env.WINDUP_SHARDS;
+    if (n === undefined) throw new UserError('JOB_COMPLETION_INDEX: is set but N is not (give --shards N or set WINDUP_SHARDS to the Job\'s completions)');
+    return shardFrom(k8s, n, shards !== undefined ? 'JOB_COMPLETION_INDEX/--shards' : 'JOB_COMPLETION_INDEX/WINDUP_SHARDS');
+  }
+  if (shards !== undefined) throw new UserError('--shards: needs JOB_COMPLETION_INDEX (a Kubernetes Indexed Job); elsewhere give --shard I/N');
+  return undefined;
 }
 
 /** The value indices shard I of N computes: k in 0…total−1 with k mod N = I (maybe none). */
@@ -91,6 +104,8 @@ export interface ShardFile {
   /** A sweep's nominal row, in shard 0 only. */
   nominal: unknown;
   rows: unknown[];
+  /** How the shard ran (wall time, workers): not results, and not covered by the hash. */
+  run?: { seconds: number; workers: number };
 }
 
 export interface ShardWork {
@@ -101,6 +116,7 @@ export interface ShardWork {
   indices: number[];
   nominal: unknown;
   rows: unknown[];
+  run?: { seconds: number; workers: number };
 }
 
 /** Writes the shard's file (whole or not at all) and returns the command's summary. */
@@ -108,7 +124,7 @@ export function writeShard(dir: string, w: ShardWork): string {
   const first = w.shard.index === 0;
   const file: ShardFile = { format: SHARD_FORMAT, command: w.command, version: APP_VERSION, shard: w.shard.index, of: w.shard.count,
     assignment: 'k mod N = I', settings: w.settings, inputsHash: inputsHash(w.command, w.settings, w.text),
-    creature: first ? w.text.creature : null, gait: first ? w.text.gait : null, indices: w.indices, nominal: w.nominal, rows: w.rows };
+    creature: first ? w.text.creature : null, gait: first ? w.text.gait : null, indices: w.indices, nominal: w.nominal, rows: w.rows, ...(w.run ? { run: w.run } : {}) };
   const written = writeOutputs([{ path: outPath(dir, shardFileName(w.shard)), data: JSON.stringify(file, encodeNumber) + '\n' }]);
   return JSON.stringify({ command: w.command, shard: w.shard.index, of: w.shard.count, values: w.indices.length, inputsHash: file.inputsHash, files: written });
 }

@@ -72,27 +72,37 @@ export interface ExperimentResult {
   seconds: number;
 }
 
-export async function runExperiment(ev: Evaluator, creature: CreatureFile, spec: ExperimentSpec, base: SynthSettings,
-  options: { startRandom?: number; onProgress?: (done: number, total: number) => void; signal?: AbortSignal } = {}): Promise<ExperimentResult> {
-  const t0 = performance.now();
+/** One run's share of an experiment (issue 12: a shard computes some runs, a merge assembles them). */
+export interface RunPart {
+  run: number;
+  start: number; // the run's start score
+  startDiff: number; // its start's relative difference at dt/4
+  lines: { result: SearchRun; finalDiff: number }[]; // in spec.lines order
+}
+
+export const DEFAULT_START_RANDOM = 20;
+
+/** The runs `only` (default all) of an experiment, each independent of the others: a run's
+ *  start, searches and dt/4 checks depend on the settings and its index alone. */
+export async function experimentRuns(ev: Evaluator, creature: CreatureFile, spec: ExperimentSpec, base: SynthSettings,
+  options: { only?: readonly number[]; startRandom?: number; onProgress?: (done: number, total: number) => void; signal?: AbortSignal } = {}): Promise<RunPart[]> {
   const model = compile(creature);
   const space = makeSpace(model, base.space);
-  const startRandom = options.startRandom ?? 20;
+  const startRandom = options.startRandom ?? DEFAULT_START_RANDOM;
+  const only = options.only ?? Array.from({ length: spec.runs }, (_, r) => r);
   // One random phase per run, seeded by the run, so every line of run r starts from the same gait.
-  const starts = await Promise.all(Array.from({ length: spec.runs }, (_, r) =>
-    generateAndTest(ev, space, startRandom, 1, base.seed * 1000 + r, { signal: options.signal })));
-  starts.forEach((st, r) => {
-    if (st.modes.length === 0) throw new NoWorkingGaitError(`run ${r + 1}: all ${startRandom} random starting gaits failed; nothing to improve (try another --seed)`);
+  const starts = await Promise.all(only.map((r) => generateAndTest(ev, space, startRandom, 1, base.seed * 1000 + r, { signal: options.signal })));
+  starts.forEach((st, k) => {
+    if (st.modes.length === 0) throw new NoWorkingGaitError(`run ${only[k] + 1}: all ${startRandom} random starting gaits failed; nothing to improve (try another --seed)`);
   });
-  const total = spec.runs * spec.lines.length * spec.trials;
+  const total = only.length * spec.lines.length * spec.trials;
   let done = 0;
-  const jobs = spec.lines.flatMap((line) => Array.from({ length: spec.runs }, (_, r) => ({ line, r })));
-  const runs = await Promise.all(jobs.map(async ({ line, r }) => {
-    const start = starts[r].modes[0];
+  const jobs = spec.lines.flatMap((line) => only.map((r, k) => ({ line, r, k })));
+  const runs = await Promise.all(jobs.map(async ({ line, r, k }) => {
+    const start = starts[k].modes[0];
     // Many runs at once keep every worker busy: no speculation (it would only be discarded work).
     const s: SynthSettings = { ...base, strategy: line.strategy, changes: line.changes, trials: spec.trials, lookahead: 1 };
-    const result = await runStrategy(ev, space, { x: start.x, score: start.score }, s, r, () => options.onProgress?.(++done, total), options.signal);
-    return { line, run: r, result };
+    return runStrategy(ev, space, { x: start.x, score: start.score }, s, r, () => options.onProgress?.(++done, total), options.signal);
   }));
 
   const job: EvalJob = { creature, space: base.space, trial: base.trial };
@@ -102,14 +112,34 @@ export async function runExperiment(ev: Evaluator, creature: CreatureFile, spec:
     const fineScore = fine.evaluate(x).score; // the same objective (single trial or ensemble) at a quarter of the step
     return Math.abs(score - fineScore) / Math.max(Math.abs(fineScore), 1e-9);
   };
+  return only.map((r, k) => ({
+    run: r, start: starts[k].modes[0].score, startDiff: relDiff(starts[k].modes[0].x, starts[k].modes[0].score),
+    lines: spec.lines.map((_, l) => {
+      const result = runs[l * only.length + k];
+      return { result, finalDiff: relDiff(result.best.x, result.best.score) };
+    }),
+  }));
+}
+
+/** The experiment from all its runs' parts (in run order), as one run of runExperiment gives it. */
+export function assembleExperiment(creature: CreatureFile, spec: ExperimentSpec, base: SynthSettings, parts: readonly RunPart[], seconds: number,
+  startRandom = DEFAULT_START_RANDOM): ExperimentResult {
+  const dt = base.trial.dt ?? creature.simulation.dt;
+  const runs = spec.lines.flatMap((line, l) => parts.map((p) => ({ line, run: p.run, result: p.lines[l].result })));
+  const finals = spec.lines.flatMap((_, l) => parts.map((p) => p.lines[l].finalDiff));
   return {
-    spec, starts: starts.map((s) => s.modes[0].score), runs,
-    dtCheck: { dt, quarterDt: dt / 4,
-      finals: agreement(runs.map(({ result }) => relDiff(result.best.x, result.best.score))),
-      starts: agreement(starts.map((s) => relDiff(s.modes[0].x, s.modes[0].score))) },
-    trials: total + spec.runs * startRandom, steps: runs.reduce((a, r) => a + r.result.steps, 0),
-    objective: base.trial.ensemble ? 'ensemble' : 'single', seconds: (performance.now() - t0) / 1000,
+    spec, starts: parts.map((p) => p.start), runs,
+    dtCheck: { dt, quarterDt: dt / 4, finals: agreement(finals), starts: agreement(parts.map((p) => p.startDiff)) },
+    trials: parts.length * spec.lines.length * spec.trials + parts.length * startRandom, steps: runs.reduce((a, r) => a + r.result.steps, 0),
+    objective: base.trial.ensemble ? 'ensemble' : 'single', seconds,
   };
+}
+
+export async function runExperiment(ev: Evaluator, creature: CreatureFile, spec: ExperimentSpec, base: SynthSettings,
+  options: { startRandom?: number; onProgress?: (done: number, total: number) => void; signal?: AbortSignal } = {}): Promise<ExperimentResult> {
+  const t0 = performance.now();
+  const parts = await experimentRuns(ev, creature, spec, base, options);
+  return assembleExperiment(creature, spec, base, parts, (performance.now() - t0) / 1000, options.startRandom);
 }
 
 /**
