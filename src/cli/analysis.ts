@@ -20,6 +20,8 @@ import { checkPoints, checkRangeSteps, cycleSeconds } from './analysis-limits.ts
 import { MAX_CHART_POINTS, MAX_DT, MAX_SECTION_CYCLES, MAX_SWEEP_VALUES, MAX_TRIAL_SECONDS, MAX_TRIAL_STEPS, MIN_DT } from '../limits.ts';
 import { csvText, loadFiles, loadFilesText, outPath, outputDir, probeOutputs, writeOutputs } from './analysis-io.ts';
 import type { Files } from '../analysis/parameter-path.ts';
+import { gridFlags, GRID_USAGE, writeGrid } from './sweep-grid.ts';
+import type { GridRow } from '../analysis/sweep-grid.ts';
 import { SHARD_USAGE, shardFileName, shardIndices, shardOf, writeShard } from './shard.ts';
 import { checkTrialSteps, dtFlag, integerIn, parseFlags, trialSecondsFlag, workersFlag, type ParsedFlags } from './args.ts';
 import { UserError } from './errors.ts';
@@ -72,7 +74,7 @@ function checkPath(files: ReturnType<typeof loadFiles>, path: string): number {
 }
 
 export const SWEEP_USAGE = `usage: windup sweep --creature FILE --gait FILE --param PATH --from A --to B [--steps N] [--share J1,J2] [--duration S] [--dt S]
-         [--members M] [--workers W] [--out DIR] [--shard I/N]
+         [--members M] [--workers W] [--out DIR] [--shard I/N] [--param2 PATH2 --from2 A2 --to2 B2 [--steps2 N2]]
 PATH as in docs/analysis.md, e.g. joints.*.passive.kd, joints.B1.passive.kp, links.chest.mass, ground.friction, durations[0], period.
 --members M (≤ ${MAX_SWEEP_MEMBERS}, default 0): also M perturbed starts per value (joints ±0.5°, forward velocity ±0.01 m/s, seed 1);
 the chart then shows their mean with the min–max band, normalised to the nominal value's ensemble mean, and omits a value
@@ -80,6 +82,7 @@ where more than half the members fell or failed.
 Writes sweep.csv, sweep.svg (speed, effort and work share normalised to the nominal value) in --out DIR (default: the current
 directory; both files or neither) and prints a summary. Defaults: steps 16, duration 4 s (≤ ${MAX_TRIAL_SECONDS}), the creature's dt
 (in [${MIN_DT}, ${MAX_DT}]), one worker per core (--workers 0: this thread). Limits: steps ≤ ${MAX_SWEEP_VALUES}, ${MAX_TRIAL_STEPS} steps per trial.
+${GRID_USAGE}
 ${SHARD_USAGE} Shard 0 also runs the nominal value.`;
 
 const BAND_COLUMNS = (name: string) => ['mean', 'se', 'min', 'max'].map((k) => `${name}.${k}`);
@@ -101,10 +104,15 @@ function sweepSeries(r: SweepResult, share: string) {
 }
 
 /** A sweep's settings: every flag that changes its results, normalised (what a shard file records). */
-export interface SweepSettings { param: string; from: number; to: number; steps: number; share: string[] | null; duration: number; dt: number | null; members: number }
+export interface SweepSettings {
+  param: string; from: number; to: number; steps: number; share: string[] | null; duration: number; dt: number | null; members: number;
+  /** A two-parameter sweep's second parameter (absent for one parameter). */
+  param2?: string; from2?: number; to2?: number; steps2?: number;
+}
 
 export const SWEEP_FLAGS = { ...COMMON, param: { required: true, value: 'PATH' }, from: { required: true, value: 'A' }, to: { required: true, value: 'B' },
-  steps: { value: 'N' }, share: { value: 'J1,J2' }, duration: { value: 'S' }, workers: { value: 'W' }, members: { value: 'M' }, shard: { value: 'I/N' }, shards: { value: 'N' } };
+  steps: { value: 'N' }, share: { value: 'J1,J2' }, duration: { value: 'S' }, workers: { value: 'W' }, members: { value: 'M' }, shard: { value: 'I/N' }, shards: { value: 'N' },
+  param2: { value: 'PATH' }, from2: { value: 'A' }, to2: { value: 'B' }, steps2: { value: 'N' } };
 
 /** The flags' settings, checked against the files; `values` are the parameter values in order. */
 export function sweepPlan(f: ParsedFlags, files: Files) {
@@ -117,15 +125,21 @@ export function sweepPlan(f: ParsedFlags, files: Files) {
   const members = f.members ? Number(f.members) : 0;
   if (!(Number.isInteger(members) && members >= 0 && members <= MAX_SWEEP_MEMBERS)) throw new UserError(`--members: must be an integer in 0…${MAX_SWEEP_MEMBERS}`);
   const options = { duration: f.duration ? trialSecondsFlag('duration', f.duration) : 4, dt: f.dt ? dtFlag(f.dt) : undefined, shareOf, members };
-  checkRangeSteps(files, () => options.duration, options.dt, withDt('--duration', f.dt), f.param, [from, to]);
-  const settings: SweepSettings = { param: f.param, from, to, steps, share: shareOf ?? null, duration: options.duration, dt: options.dt ?? null, members };
-  return { settings, values, options };
+  const grid = gridFlags(f, files, steps);
+  for (const g of grid ? grid.corners : [files]) checkRangeSteps(g, () => options.duration, options.dt, withDt('--duration', f.dt), f.param, [from, to]);
+  const settings: SweepSettings = { param: f.param, from, to, steps, share: shareOf ?? null, duration: options.duration, dt: options.dt ?? null, members,
+    ...(grid ? grid.settings : {}) };
+  return { settings, values, options, grid: grid ? { param2: grid.settings.param2, values2: grid.values2 } : undefined };
 }
+
+/** Tasks of a sweep: its values, or a grid's cells (values × values2). */
+export const sweepItems = (plan: ReturnType<typeof sweepPlan>) => plan.values.length * (plan.grid ? plan.grid.values2.length : 1);
 
 /** The flags that give `s` back through sweepPlan (a merge re-checks the settings it reads). */
 export function sweepFlags(s: SweepSettings): ParsedFlags {
   return { param: String(s.param), from: String(s.from), to: String(s.to), steps: String(s.steps), duration: String(s.duration), members: String(s.members),
-    ...(s.share === null ? {} : { share: [...s.share].join(',') }), ...(s.dt === null ? {} : { dt: String(s.dt) }) };
+    ...(s.share === null ? {} : { share: [...s.share].join(',') }), ...(s.dt === null ? {} : { dt: String(s.dt) }),
+    ...(s.param2 === undefined ? {} : { param2: String(s.param2), from2: String(s.from2), to2: String(s.to2), steps2: String(s.steps2) }) };
 }
 
 export const SWEEP_OUTPUTS = ['sweep.csv', 'sweep.svg'];
@@ -137,21 +151,26 @@ export async function sweepCommand(argv: readonly string[]): Promise<string> {
   const { files, text } = loadFilesText(f.creature, f.gait);
   const plan = sweepPlan(f, files);
   const dir = outputDir(f.out);
+  const grid = plan.grid;
+  const job: AnalysisJob = grid ? { kind: 'sweep2', files, path: f.param, path2: grid.param2, values: plan.values, values2: grid.values2, options: plan.options }
+    : { kind: 'sweep', files, path: f.param, options: plan.options };
+  const tasks = (ks: number[]) => (grid ? ks : ks.map((k) => plan.values[k]));
   if (shard) {
     probeOutputs(dir, [shardFileName(shard)]);
-    const indices = shardIndices(plan.values.length, shard);
+    const indices = shardIndices(sweepItems(plan), shard);
     const nominal = shard.index === 0 ? sweepRow(files, f.param, checkPath(files, f.param), plan.options) : null;
-    const rows = await runValues({ kind: 'sweep', files, path: f.param, options: plan.options }, indices.map((k) => plan.values[k]), workers, 'sweep');
+    const rows = await runValues(job, tasks(indices), workers, 'sweep');
     return writeShard(dir, { command: 'sweep', settings: plan.settings, shard, text, indices, nominal, rows });
   }
   probeOutputs(dir, SWEEP_OUTPUTS);
   const nominal = sweepRow(files, f.param, checkPath(files, f.param), plan.options);
-  const rows = (await runValues({ kind: 'sweep', files, path: f.param, options: plan.options }, plan.values, workers, 'sweep')) as SweepRow[];
+  const rows = (await runValues(job, tasks(Array.from({ length: sweepItems(plan) }, (_, k) => k)), workers, 'sweep')) as SweepRow[];
   return writeSweep(files, plan, nominal, rows, dir);
 }
 
 /** sweep.csv, sweep.svg and the summary from the raw rows (one run's or a merge's). */
 export function writeSweep(files: Files, plan: ReturnType<typeof sweepPlan>, nominal: SweepRow, rows: SweepRow[], dir: string): string {
+  if (plan.grid) return writeGrid(files, plan.settings, plan.values, plan.grid.values2, nominal, rows as GridRow[], plan.options, dir);
   const { values, options } = plan;
   const param = plan.settings.param, members = options.members;
   const r = normaliseSweep(files, param, nominal, rows, options);

@@ -8,7 +8,7 @@ import type { BifurcationColumn } from '../analysis/bifurcation.ts';
 import type { SweepRow } from '../analysis/sweep.ts';
 import { MAX_MERGE_BYTES, MAX_PROBLEMS_SHOWN, MAX_SHARD_BYTES, MAX_SHARDS } from '../limits.ts';
 import { APP_VERSION } from '../version.ts';
-import { BIFURCATION_OUTPUTS, SWEEP_OUTPUTS, bifurcationFlags, bifurcationPlan, sweepFlags, sweepPlan, writeBifurcation, writeSweep,
+import { BIFURCATION_OUTPUTS, SWEEP_OUTPUTS, bifurcationFlags, bifurcationPlan, sweepFlags, sweepItems, sweepPlan, writeBifurcation, writeSweep,
   type BifurcationSettings, type SweepSettings } from './analysis.ts';
 import { filesFromText, outputDir, probeOutputs } from './analysis-io.ts';
 import { fsReason, UserError } from './errors.ts';
@@ -146,9 +146,10 @@ function writeMerged(shards: { file: string; s: ShardFile }[], dir: string): str
   const plan = command === 'sweep' ? again(() => sweepPlan(sweepFlags(settings as SweepSettings), files))
     : again(() => bifurcationPlan(bifurcationFlags(settings as BifurcationSettings), files));
   if (JSON.stringify(plan.settings) !== JSON.stringify(settings)) throw new UserError(`merge: ${first.file}: settings: not as the command records them`);
-  const rows: unknown[] = new Array(plan.values.length);
+  const count = command === 'sweep' ? sweepItems(plan as ReturnType<typeof sweepPlan>) : plan.values.length;
+  const rows: unknown[] = new Array(count);
   for (const { file, s } of shards) {
-    const want = shardIndices(plan.values.length, { index: s.shard, count: s.of });
+    const want = shardIndices(count, { index: s.shard, count: s.of });
     if (JSON.stringify(want) !== JSON.stringify(s.indices)) throw new UserError(`merge: ${file}: indices: not those of shard ${s.shard} of ${s.of}`);
     want.forEach((k, i) => (rows[k] = s.rows[i]));
   }
