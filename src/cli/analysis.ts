@@ -22,7 +22,7 @@ import { csvText, loadFiles, loadFilesText, outPath, outputDir, probeOutputs, wr
 import type { Files } from '../analysis/parameter-path.ts';
 import { gridFlags, GRID_USAGE, writeGrid } from './sweep-grid.ts';
 import type { GridRow } from '../analysis/sweep-grid.ts';
-import { SHARD_USAGE, shardFileName, shardIndices, shardOf, writeShard } from './shard.ts';
+import { SHARD_USAGE, shardFileName, shardIndices, shardOf, withShardFormat, writeShard } from './shard.ts';
 import { checkTrialSteps, dtFlag, integerIn, parseFlags, trialSecondsFlag, workersFlag, type ParsedFlags } from './args.ts';
 import { UserError } from './errors.ts';
 import { progressLine } from './progress.ts';
@@ -111,7 +111,7 @@ export interface SweepSettings {
 }
 
 export const SWEEP_FLAGS = { ...COMMON, param: { required: true, value: 'PATH' }, from: { required: true, value: 'A' }, to: { required: true, value: 'B' },
-  steps: { value: 'N' }, share: { value: 'J1,J2' }, duration: { value: 'S' }, workers: { value: 'W' }, members: { value: 'M' }, shard: { value: 'I/N' }, shards: { value: 'N' },
+  steps: { value: 'N' }, share: { value: 'J1,J2' }, duration: { value: 'S' }, workers: { value: 'W' }, members: { value: 'M' }, shard: { value: 'I/N' }, shards: { value: 'N' }, 'shard-format': { value: 'json|json.gz' },
   param2: { value: 'PATH' }, from2: { value: 'A' }, to2: { value: 'B' }, steps2: { value: 'N' } };
 
 /** The flags' settings, checked against the files; `values` are the parameter values in order. */
@@ -146,7 +146,7 @@ export const SWEEP_OUTPUTS = ['sweep.csv', 'sweep.svg'];
 
 export async function sweepCommand(argv: readonly string[]): Promise<string> {
   const f = parseFlags(argv, SWEEP_FLAGS);
-  const shard = shardOf(f.shard, f.shards);
+  const shard = withShardFormat(shardOf(f.shard, f.shards), f['shard-format']);
   const workers = workersOf(f.workers);
   const { files, text } = loadFilesText(f.creature, f.gait);
   const plan = sweepPlan(f, files);
@@ -279,7 +279,7 @@ ${SHARD_USAGE}`;
 export interface BifurcationSettings { param: string; from: number; to: number; steps: number; cycles: number; transient: number; variable: string; dt: number | null }
 
 export const BIFURCATION_FLAGS = { ...COMMON, param: { required: true, value: 'PATH' }, from: { required: true, value: 'A' }, to: { required: true, value: 'B' },
-  steps: { value: 'N' }, cycles: { value: 'N' }, transient: { value: 'N' }, var: { value: 'VAR' }, workers: { value: 'W' }, shard: { value: 'I/N' }, shards: { value: 'N' } };
+  steps: { value: 'N' }, cycles: { value: 'N' }, transient: { value: 'N' }, var: { value: 'VAR' }, workers: { value: 'W' }, shard: { value: 'I/N' }, shards: { value: 'N' }, 'shard-format': { value: 'json|json.gz' } };
 
 export function bifurcationPlan(f: ParsedFlags, files: Files) {
   checkPath(files, f.param);
@@ -307,7 +307,7 @@ export const BIFURCATION_OUTPUTS = ['bifurcation.csv', 'bifurcation.svg'];
 
 export async function bifurcationCommand(argv: readonly string[]): Promise<string> {
   const f = parseFlags(argv, BIFURCATION_FLAGS);
-  const shard = shardOf(f.shard, f.shards);
+  const shard = withShardFormat(shardOf(f.shard, f.shards), f['shard-format']);
   const workers = workersOf(f.workers);
   const { files, text } = loadFilesText(f.creature, f.gait);
   const plan = bifurcationPlan(f, files);

@@ -15,7 +15,7 @@ import { checkTrialSteps, dtFlag, integerIn, parseFlags, workersFlag, type Parse
 import type { CreatureFile } from '../formats/types.ts';
 import { parseCreatureText } from '../formats/index.ts';
 import { readInputText } from './read-input.ts';
-import { shardFileName, shardIndices, shardOf, writeShard, SHARD_USAGE } from './shard.ts';
+import { shardFileName, shardIndices, shardOf, withShardFormat, writeShard, SHARD_USAGE } from './shard.ts';
 import { UserError } from './errors.ts';
 import { probeWritable, writeFilesSafe } from './safe-write.ts';
 import { allFailedError, tallied } from './failure-count.ts';
@@ -36,7 +36,7 @@ ${TRANSITIONS_USAGE}`;
 export const EXPERIMENT_FLAGS = {
   out: { value: 'DIR' }, workers: { value: 'W' }, seed: { value: 'N' }, dt: { value: 'S' }, extras: { value: 'on|off' },
   runs: { value: 'R' }, trials: { value: 'N' }, creature: { value: 'FILE' }, objective: { value: 'single|ensemble' }, ensemble: { value: 'M' },
-  shard: { value: 'I/N' }, shards: { value: 'N' },
+  shard: { value: 'I/N' }, shards: { value: 'N' }, 'shard-format': { value: 'json|json.gz' },
 };
 
 /** An experiment's settings: every flag that changes its results, normalised (what a shard file records). */
@@ -78,7 +78,7 @@ export async function experimentCommand(argv: readonly string[]): Promise<string
   if (name === 'transitions') return transitionsCommand(rest);
   if (name !== 'fig6' && name !== 'fig7') throw new UserError(`experiment: expected fig6, fig7 or transitions (got ${name === undefined ? 'nothing' : `"${name}"`})`);
   const f = parseFlags(rest, EXPERIMENT_FLAGS);
-  const shard = shardOf(f.shard, f.shards);
+  const shard = withShardFormat(shardOf(f.shard, f.shards), f['shard-format']);
   const workers = f.workers ? workersFlag(f.workers) : undefined;
   const creatureFile = f.creature ?? shippedCreaturePath('bounder')!;
   const creatureText = readInputText(creatureFile, '--creature');

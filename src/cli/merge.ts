@@ -12,17 +12,18 @@ import { BIFURCATION_OUTPUTS, SWEEP_OUTPUTS, bifurcationFlags, bifurcationPlan, 
   type BifurcationSettings, type SweepSettings } from './analysis.ts';
 import { filesFromText, outputDir, probeOutputs } from './analysis-io.ts';
 import { fsReason, UserError } from './errors.ts';
-import { readInputText } from './read-input.ts';
+import { readInputBytes, readInputText } from './read-input.ts';
+import { gunzipSync } from 'node:zlib';
 import { SHARD_COMMANDS, SHARD_FORMAT, decodeNumber, inputsHash, shardIndices, type ShardFile } from './shard.ts';
 import { mergeExperiment } from './merge-experiment.ts';
 
 export const MERGE_USAGE = `usage: windup merge DIR… --out DIR [--list-missing]
-Reads every shard-I-of-N.json in the DIRs (the --out folders of windup sweep|bifurcation --shard I/N), checks they are one job
+Reads every shard-I-of-N.json (or .json.gz) in the DIRs (the --out folders of windup sweep|bifurcation|experiment --shard I/N), checks they are one job
 (same command, settings, inputs and app version) with each of the N shards exactly once, and writes into --out exactly the files
 and summary the unsharded command writes. --list-missing: print the missing shard indices on one line (empty if none), exit 0.
 Limits: ${MAX_SHARDS} shards, ${MAX_SHARD_BYTES / (1024 * 1024)} MB per shard file, ${MAX_MERGE_BYTES / (1024 * 1024)} MB in all.`;
 
-const SHARD_NAME = /^shard-(\d{1,9})-of-(\d{1,9})\.json$/;
+const SHARD_NAME = /^shard-(\d{1,9})-of-(\d{1,9})\.json(\.gz)?$/;
 
 interface MergeArgs { dirs: string[]; out: string | undefined; listMissing: boolean }
 
@@ -60,14 +61,25 @@ function shardPaths(dirs: readonly string[]): string[] {
       if (seen.size > MAX_SHARDS) throw new UserError(`merge: more than ${MAX_SHARDS} shard files`);
     }
   }
-  if (seen.size === 0) throw new UserError(`merge: no shard-*-of-*.json files in ${dirs.join(', ')}`);
+  if (seen.size === 0) throw new UserError(`merge: no shard-*-of-*.json(.gz) files in ${dirs.join(', ')}`);
   return [...seen];
+}
+
+/** A shard file's JSON text: as written, or gunzipped (.json.gz), within `max` bytes either way. */
+function shardText(file: string, max: number): string {
+  if (!file.endsWith('.gz')) return readInputText(file, 'merge', max);
+  const bytes = readInputBytes(file, 'merge', max);
+  try {
+    return new TextDecoder('utf-8', { fatal: true }).decode(gunzipSync(bytes, { maxOutputLength: max }));
+  } catch (e) {
+    throw new UserError(`merge: ${file}: not a gzip-compressed shard within ${max / (1024 * 1024)} MB (${(e as Error).message})`);
+  }
 }
 
 const isInt = (x: unknown) => Number.isSafeInteger(x) && (x as number) >= 0;
 
 function readShard(file: string, budget: { left: number }): ShardFile {
-  const text = readInputText(file, 'merge', Math.min(MAX_SHARD_BYTES, budget.left));
+  const text = shardText(file, Math.min(MAX_SHARD_BYTES, budget.left));
   budget.left -= Buffer.byteLength(text);
   let j: ShardFile;
   try {

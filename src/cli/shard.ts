@@ -4,12 +4,13 @@
 // the shards back together and writes what the unsharded command writes. Shard 0 alone also runs
 // the sweep's nominal row and records the creature and gait texts, so no work is done twice.
 import { createHash } from 'node:crypto';
+import { gzipSync } from 'node:zlib';
 import { MAX_SHARDS } from '../limits.ts';
 import { APP_VERSION } from '../version.ts';
 import { outPath, writeOutputs } from './analysis-io.ts';
 import { UserError } from './errors.ts';
 
-export interface Shard { index: number; count: number }
+export interface Shard { index: number; count: number; gzip?: boolean }
 
 export const SHARD_FORMAT = 'windup-shard/1';
 export type ShardCommand = 'sweep' | 'bifurcation' | 'experiment' | 'synth';
@@ -18,7 +19,8 @@ export const SHARD_COMMANDS: readonly ShardCommand[] = ['sweep', 'bifurcation', 
 export const SHARD_USAGE = `--shard I/N (0 ≤ I < N ≤ ${MAX_SHARDS}): compute only the items k with k mod N = I and write them to
 shard-I-of-N.json in --out (put the shards together with windup merge). Without --shard, a Slurm array task is a shard
 when SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT are set: I = SLURM_ARRAY_TASK_ID − SLURM_ARRAY_TASK_MIN (0 if unset), N = the count;
-a Kubernetes Indexed Job's pod when JOB_COMPLETION_INDEX is set: I = JOB_COMPLETION_INDEX, N = --shards N or WINDUP_SHARDS.`;
+a Kubernetes Indexed Job's pod when JOB_COMPLETION_INDEX is set: I = JOB_COMPLETION_INDEX, N = --shards N or WINDUP_SHARDS.
+--shard-format json|json.gz (default json): json.gz writes the same document gzip-compressed, shard-I-of-N.json.gz (merge reads both).`;
 
 const INDEX = /^\d{1,9}$/;
 
@@ -62,7 +64,14 @@ export function shardIndices(total: number, s: Shard): number[] {
   return out;
 }
 
-export const shardFileName = (s: Shard) => `shard-${s.index}-of-${s.count}.json`;
+export const shardFileName = (s: Shard) => `shard-${s.index}-of-${s.count}.json${s.gzip ? '.gz' : ''}`;
+
+/** The shard with --shard-format applied (json, or json.gz: the same document, gzip-compressed). */
+export function withShardFormat(s: Shard | undefined, format: string | undefined): Shard | undefined {
+  if (format !== undefined && format !== 'json' && format !== 'json.gz') throw new UserError(`--shard-format: must be json or json.gz (got "${format}")`);
+  if (format !== undefined && !s) throw new UserError('--shard-format: only with --shard I/N (or a scheduler\'s array index)');
+  return s && { ...s, gzip: format === 'json.gz' };
+}
 
 /** The hash that ties a job's shards together: the command, its settings and the input texts. */
 export function inputsHash(command: ShardCommand, settings: unknown, text: { creature: string; gait: string }): string {
@@ -125,6 +134,7 @@ export function writeShard(dir: string, w: ShardWork): string {
   const file: ShardFile = { format: SHARD_FORMAT, command: w.command, version: APP_VERSION, shard: w.shard.index, of: w.shard.count,
     assignment: 'k mod N = I', settings: w.settings, inputsHash: inputsHash(w.command, w.settings, w.text),
     creature: first ? w.text.creature : null, gait: first ? w.text.gait : null, indices: w.indices, nominal: w.nominal, rows: w.rows, ...(w.run ? { run: w.run } : {}) };
-  const written = writeOutputs([{ path: outPath(dir, shardFileName(w.shard)), data: JSON.stringify(file, encodeNumber) + '\n' }]);
+  const text = JSON.stringify(file, encodeNumber) + '\n';
+  const written = writeOutputs([{ path: outPath(dir, shardFileName(w.shard)), data: w.shard.gzip ? gzipSync(text) : text }]);
   return JSON.stringify({ command: w.command, shard: w.shard.index, of: w.shard.count, values: w.indices.length, inputsHash: file.inputsHash, files: written });
 }

@@ -2,6 +2,7 @@
 // unsharded run writes and prints; a missing, doubled or foreign shard is refused naming it.
 import { readFileSync, readdirSync, rmSync, writeFileSync } from 'node:fs';
 import { join } from 'node:path';
+import { gunzipSync } from 'node:zlib';
 import { afterEach, describe, expect, it } from 'vitest';
 import { expectUserError, HOP, LUXO, tempDir, windup } from './in-process.ts';
 
@@ -61,6 +62,28 @@ describe('sharded sweep and bifurcation, merged', () => {
     expect(shard).toMatchObject({ format: 'windup-shard/1', command: 'sweep', shard: 0, of: 2, indices: [0, 2, 4],
       settings: { param: 'joints.A2.actuator.kp', from: 0, to: 0.2, steps: 5, share: null, duration: 0.2, dt: null, members: 0 } });
     expect(shard.inputsHash).toMatch(/^[0-9a-f]{64}$/);
+  }, 60_000);
+});
+
+describe('compressed shards', () => {
+  it('--shard-format json.gz writes the same document gzip-compressed; merge reads it next to a plain shard', async () => {
+    const root = tempDir('shard-gz');
+    const want = await single(BIF, join(root, 'out'), ['bifurcation.csv', 'bifurcation.svg']);
+    const gz = join(root, 'a'), plain = join(root, 'b');
+    expect((await windup(...BIF, '--shard', '0/2', '--shard-format', 'json.gz', '--out', gz)).code).toBe(0);
+    expect((await windup(...BIF, '--shard', '1/2', '--out', plain)).code).toBe(0);
+    expect(readdirSync(gz)).toEqual(['shard-0-of-2.json.gz']);
+    const bytes = readFileSync(join(gz, 'shard-0-of-2.json.gz'));
+    expect([bytes[0], bytes[1]]).toEqual([0x1f, 0x8b]);
+    expect(JSON.parse(gunzipSync(bytes).toString('utf8'))).toMatchObject({ format: 'windup-shard/1', command: 'bifurcation', shard: 0, of: 2 });
+    const r = await windup('merge', gz, plain, '--out', join(root, 'out'));
+    expect(r.code, r.err.join('\n')).toBe(0);
+    expect(r.out).toEqual(want.summary);
+    for (const f of ['bifurcation.csv', 'bifurcation.svg']) expect(readFileSync(join(root, 'out', f), 'utf8')).toBe(want.files[f]);
+    writeFileSync(join(gz, 'shard-0-of-2.json.gz'), bytes.subarray(0, bytes.length >> 1));
+    expectUserError(await windup('merge', gz, plain, '--out', join(root, 'o2')), 'not a gzip-compressed shard');
+    expectUserError(await windup(...BIF, '--shard', '0/2', '--shard-format', 'zip', '--out', gz), '--shard-format: must be json or json.gz');
+    expectUserError(await windup(...BIF, '--shard-format', 'json.gz', '--out', gz), '--shard-format: only with --shard');
   }, 60_000);
 });
 
