@@ -4,6 +4,7 @@ import { dtStudy } from './dt-study.ts';
 import { searchSpeed } from './search-speed.ts';
 import { ensembleCost, fig6Ensemble, gaitStandardErrors } from './ensemble.ts';
 import { exportSpeed } from './export-speed.ts';
+import { shardSpeed } from './shard-speed.ts';
 
 const which = process.argv[2] ?? 'all';
 const out: Record<string, unknown> = { node: process.version, date: new Date().toISOString() };
@@ -19,4 +20,5 @@ if (which === 'all' || which === 'ensemble' || which === 'ensemble-quick') {
   };
 }
 if (which === 'all' || which === 'export') out.exportSpeed = await exportSpeed();
+if (which === 'all' || which === 'shard') out.shardSpeed = await shardSpeed();
 console.log(JSON.stringify(out, null, 2));

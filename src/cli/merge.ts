@@ -16,6 +16,7 @@ import { readInputBytes, readInputText } from './read-input.ts';
 import { gunzipSync } from 'node:zlib';
 import { SHARD_COMMANDS, SHARD_FORMAT, decodeNumber, inputsHash, shardIndices, type ShardFile } from './shard.ts';
 import { mergeExperiment } from './merge-experiment.ts';
+import { mergeSynth } from './synth-shard.ts';
 
 export const MERGE_USAGE = `usage: windup merge DIR… --out DIR [--list-missing]
 Reads every shard-I-of-N.json (or .json.gz) in the DIRs (the --out folders of windup sweep|bifurcation|experiment --shard I/N), checks they are one job
@@ -103,7 +104,7 @@ function listed(xs: number[]): string {
   return xs.length > MAX_PROBLEMS_SHOWN ? `${shown} and ${xs.length - MAX_PROBLEMS_SHOWN} more` : shown;
 }
 
-export function mergeCommand(argv: readonly string[]): string {
+export async function mergeCommand(argv: readonly string[]): Promise<string> {
   const args = parseMergeArgs(argv);
   const budget = { left: MAX_MERGE_BYTES };
   const shards = shardPaths(args.dirs).map((file) => ({ file, s: readShard(file, budget) }));
@@ -130,7 +131,7 @@ export function mergeCommand(argv: readonly string[]): string {
   if (ref.s.version !== APP_VERSION) throw new UserError(`merge: the shards were made by Windup ${ref.s.version}; this is ${APP_VERSION} (run them again)`);
   const ordered = [...byIndex.values()].sort((a, b) => a.s.shard - b.s.shard);
   try {
-    return writeMerged(ordered, outputDir(args.out));
+    return await writeMerged(ordered, outputDir(args.out));
   } catch (err) {
     // The hash covers the inputs and settings, not the computed rows: a row edited by hand (or a
     // file damaged in transit) must end as one line naming the problem, not a stack trace.
@@ -139,13 +140,14 @@ export function mergeCommand(argv: readonly string[]): string {
   }
 }
 
-function writeMerged(shards: { file: string; s: ShardFile }[], dir: string): string {
+function writeMerged(shards: { file: string; s: ShardFile }[], dir: string): string | Promise<string> {
   const first = shards[0];
   const { command, settings } = first.s;
   if (typeof first.s.creature !== 'string' || typeof first.s.gait !== 'string') throw new UserError(`merge: ${first.file}: creature, gait: must be the input texts`);
   const text = { creature: first.s.creature, gait: first.s.gait };
   if (inputsHash(command, settings, text) !== first.s.inputsHash) throw new UserError(`merge: ${first.file}: inputsHash does not match its settings and inputs`);
   if (command === 'experiment') return mergeExperiment(shards, text.creature, dir);
+  if (command === 'synth') return mergeSynth(shards, text.creature, dir);
   const files = filesFromText(text.creature, text.gait, `${first.file}: creature`, `${first.file}: gait`);
   const again = <T>(f: () => T): T => {
     try {

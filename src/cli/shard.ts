@@ -115,6 +115,8 @@ export interface ShardFile {
   rows: unknown[];
   /** How the shard ran (wall time, workers): not results, and not covered by the hash. */
   run?: { seconds: number; workers: number };
+  /** synth: the name of the gait file the merge writes (the basename of --out GAIT), or null. */
+  output?: string | null;
 }
 
 export interface ShardWork {
@@ -126,6 +128,7 @@ export interface ShardWork {
   nominal: unknown;
   rows: unknown[];
   run?: { seconds: number; workers: number };
+  output?: string | null;
 }
 
 /** Writes the shard's file (whole or not at all) and returns the command's summary. */
@@ -133,7 +136,7 @@ export function writeShard(dir: string, w: ShardWork): string {
   const first = w.shard.index === 0;
   const file: ShardFile = { format: SHARD_FORMAT, command: w.command, version: APP_VERSION, shard: w.shard.index, of: w.shard.count,
     assignment: 'k mod N = I', settings: w.settings, inputsHash: inputsHash(w.command, w.settings, w.text),
-    creature: first ? w.text.creature : null, gait: first ? w.text.gait : null, indices: w.indices, nominal: w.nominal, rows: w.rows, ...(w.run ? { run: w.run } : {}) };
+    creature: first ? w.text.creature : null, gait: first ? w.text.gait : null, indices: w.indices, nominal: w.nominal, rows: w.rows, ...(w.run ? { run: w.run } : {}), ...(w.output !== undefined ? { output: w.output } : {}) };
   const text = JSON.stringify(file, encodeNumber) + '\n';
   const written = writeOutputs([{ path: outPath(dir, shardFileName(w.shard)), data: w.shard.gzip ? gzipSync(text) : text }]);
   return JSON.stringify({ command: w.command, shard: w.shard.index, of: w.shard.count, values: w.indices.length, inputsHash: file.inputsHash, files: written });

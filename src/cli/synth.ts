@@ -7,14 +7,18 @@ import { createNodePool } from '../search/node-pool.ts';
 import { trustSummary } from '../analysis/trust.ts';
 import { trustReport } from './trust.ts';
 import { DEFAULT_ENSEMBLE, MAX_MEMBERS } from '../search/evaluation.ts';
-import { defaultSettings, NoRobustGaitError, STRATEGIES, synthesise, type Strategy, type SynthSettings } from '../search/synth.ts';
+import { defaultSettings, NoRobustGaitError, STRATEGIES, synthesise, type Strategy, type SynthResult, type SynthSettings } from '../search/synth.ts';
 import { MAX_CLI_RUNS, MAX_CLI_TRIALS, MAX_DT, MAX_DURATION, MAX_POSES, MAX_SEED, MAX_TRIAL_SECONDS, MAX_TRIAL_STEPS, MIN_DT, MIN_DURATION } from '../limits.ts';
 import { MAX_SECTION_SECONDS } from '../analysis/trust.ts';
 import { checkTrialSteps, dtFlag, integerIn, parseFlags, poseDurationFlag, positiveNumber, trialSecondsFlag, workersFlag } from './args.ts';
 import { UserError } from './errors.ts';
 import { allFailedError, tallied } from './failure-count.ts';
 import { probeWritable, writeFileSafe } from './safe-write.ts';
-import { loadCreature } from './simulate.ts';
+import { unwrap } from './simulate.ts';
+import { parseCreatureText } from '../formats/index.ts';
+import { readInputText } from './read-input.ts';
+import { shardOf, withShardFormat, SHARD_USAGE, type Shard } from './shard.ts';
+import { synthShard } from './synth-shard.ts';
 import { progressLine } from './progress.ts';
 
 export const SYNTH_USAGE = `usage: windup synth --creature FILE [--seed N] [--random N] [--keep K] [--trials N]
@@ -34,7 +38,11 @@ one worker per core. --objective single is the paper's one nominal trial. The re
 best 8 distinct finalists, or exits 2 if none is. The gait is written only with --out (checked before the search).
 Limits: --dt in [${MIN_DT}, ${MAX_DT}] s, --duration-per-pose in [${MIN_DURATION}, ${MAX_DURATION}] s and ≥ dt, --trial-duration ≤ ${MAX_TRIAL_SECONDS} s
 and ≤ ${MAX_TRIAL_STEPS} steps at dt/4 (the verdict's finest step), --random and --trials ≤ ${MAX_CLI_TRIALS}, --poses ≤ ${MAX_POSES},
---workers 0 (this thread) to the machine's cores.`;
+--workers 0 (this thread) to the machine's cores.
+--shard I/N: run phase 1 (every shard runs the same, deterministic) and the restarts r with r mod N = I, and write
+shard-I-of-N.json next to --out GAIT (or in the current directory); windup merge runs the trust verdict of the best and
+writes GAIT and the summary the unsharded command gives. Not with --require robust.
+${SHARD_USAGE}`;
 
 const FLAGS = {
   creature: { required: true, value: 'FILE' }, seed: { value: 'N' }, random: { value: 'N' }, keep: { value: 'K' },
@@ -43,6 +51,7 @@ const FLAGS = {
   'duration-per-pose': { value: 'S' }, timing: { value: 'fixed|period|durations' }, interpolation: { value: 'hold|linear' },
   transitions: { value: 'timed|events' },
   metric: { value: 'distance|distance-per-effort' }, 'fall-guard': { value: 'on|off' }, 'max-turn': { value: 'DEG' },
+  shard: { value: 'I/N' }, shards: { value: 'N' }, 'shard-format': { value: 'json|json.gz' },
   robust: { value: 'N' }, objective: { value: 'ensemble|single' }, ensemble: { value: 'M' }, race: { value: 'on|off' }, 'trial-duration': { value: 'S' }, dt: { value: 'S' }, workers: { value: 'W' }, out: { value: 'GAIT' }, require: { value: 'robust' },
 };
 
@@ -60,11 +69,14 @@ function integer(flag: string, text: string, min: number, max: number): number {
 
 const count = (flag: string, text: string, max: number) => integer(flag, text, 1, max);
 
-export function parseSynthFlags(argv: readonly string[]): { creature: CreatureFile; settings: SynthSettings; workers: number | null; out: string | null; requireRobust: boolean } {
+export function parseSynthFlags(argv: readonly string[]): { creature: CreatureFile; creatureText: string; settings: SynthSettings; workers: number | null;
+  out: string | null; requireRobust: boolean; shard: Shard | undefined } {
   const f = parseFlags(argv, FLAGS);
+  const shard = withShardFormat(shardOf(f.shard, f.shards), f['shard-format']);
   const workers = f.workers ? workersFlag(f.workers) : null;
   const poses = f.poses ? count('poses', f.poses, MAX_POSES) : undefined;
-  const creature = loadCreature(f.creature, '--creature');
+  const creatureText = readInputText(f.creature, '--creature');
+  const creature = unwrap(f.creature, parseCreatureText(creatureText));
   const base = defaultSettings(creature, poses ? { space: { ...defaultSettings(creature).space, nState: poses } } : {});
   const s: SynthSettings = structuredClone(base);
   if (f.seed) s.seed = integer('seed', f.seed, 0, MAX_SEED);
@@ -91,7 +103,9 @@ export function parseSynthFlags(argv: readonly string[]): { creature: CreatureFi
   if (s.restarts > s.keep) s.keep = s.restarts;
   checkSynthSteps(s, creature.simulation.dt, f.dt !== undefined);
   const requireRobust = f.require ? oneOf('require', f.require, ['robust'] as const) === 'robust' : false;
-  return { creature, settings: s, workers, out: f.out ?? null, requireRobust };
+  // Its finalists come from every point any run scored, which no shard sees whole.
+  if (requireRobust && shard) throw new UserError('--require robust: not with --shard (the finalists come from every point all restarts scored); run it unsharded');
+  return { creature, creatureText, settings: s, workers, out: f.out ?? null, requireRobust, shard };
 }
 
 /** --objective, --ensemble M (or its old name --robust N), --race: the objective, seeded by --seed. */
@@ -123,7 +137,9 @@ function checkSynthSteps(s: SynthSettings, creatureDt: number, dtGiven: boolean)
 }
 
 export async function synthCommand(argv: readonly string[]): Promise<string> {
-  const { creature, settings, workers, out, requireRobust } = parseSynthFlags(argv);
+  const parsed = parseSynthFlags(argv);
+  if (parsed.shard) return synthShard(parsed, parsed.shard);
+  const { creature, settings, workers, out, requireRobust } = parsed;
   if (out) probeWritable(out);
   const job = { creature, space: settings.space, trial: settings.trial };
   // --workers 0 runs in this thread (no workers at all): the fallback, and a check of determinism.
@@ -143,14 +159,19 @@ export async function synthCommand(argv: readonly string[]): Promise<string> {
     progress.end();
     const seconds = (performance.now() - t0) / 1000;
     if (out) writeFileSafe(out, serialiseGait(r.gait)); // the previous gait stays whole if this fails
-    return JSON.stringify({
-      score: r.score, objective: r.objective, objectiveStandardError: r.objectiveStandardError, members: r.members,
-      randomBestScore: r.randomBestScore, trials: r.trials, failedTrials: r.failedTrials, fellTrials: r.fellTrials,
-      seconds: +seconds.toFixed(3), trialsPerSecond: +(r.trials / seconds).toFixed(1), workers: ev.workers, out,
-      trust: trustSummary(r.trust), ...(requireRobust ? { finalists: r.finalists } : {}),
-      modes: r.modes.map((m) => m.score),
-    });
+    return synthSummary(r, seconds, ev.workers, out, requireRobust);
   } finally {
     await ev.close();
   }
+}
+
+/** The JSON summary of a synthesis (one run's or a merge's). */
+export function synthSummary(r: SynthResult, seconds: number, workers: number, out: string | null, requireRobust: boolean): string {
+  return JSON.stringify({
+    score: r.score, objective: r.objective, objectiveStandardError: r.objectiveStandardError, members: r.members,
+    randomBestScore: r.randomBestScore, trials: r.trials, failedTrials: r.failedTrials, fellTrials: r.fellTrials,
+    seconds: +seconds.toFixed(3), trialsPerSecond: +(r.trials / seconds).toFixed(1), workers, out,
+    trust: trustSummary(r.trust), ...(requireRobust ? { finalists: r.finalists } : {}),
+    modes: r.modes.map((m) => m.score),
+  });
 }

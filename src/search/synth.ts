@@ -8,7 +8,7 @@ import { APP_VERSION } from '../version.ts';
 import { cmaesSearch } from './cmaes-search.ts';
 import { DEFAULT_ENSEMBLE, memberCount, type EvalJob, type Metric, type TrialSettings } from './evaluation.ts';
 import type { Evaluator } from './evaluator.ts';
-import { generateAndTest } from './generate-and-test.ts';
+import { generateAndTest, type RandomPhase } from './generate-and-test.ts';
 import { modifyAndTest, type SearchRun, type TrialRecord } from './modify-and-test.ts';
 import { onePlusLambda } from './one-plus-lambda.ts';
 import { trustSummary, type TrustOptions, type TrustReport } from '../analysis/trust.ts';
@@ -94,7 +94,6 @@ export async function synthesise(ev: Evaluator, creature: CreatureFile, s: Synth
   const phase1 = await generateAndTest(ev, space, s.random, Math.max(s.keep, s.restarts), s.seed,
     { signal, onProgress: (done, total) => onProgress?.({ phase: 'random', done, total }) });
   if (phase1.modes.length === 0) throw new NoWorkingGaitError(`synth: all ${s.random} random gaits failed; nothing to improve`);
-  const randomBestScore = phase1.modes[0].score;
 
   const runs = s.restarts;
   let done = 0;
@@ -108,6 +107,22 @@ export async function synthesise(ev: Evaluator, creature: CreatureFile, s: Synth
     const start = phase1.modes[Math.min(r, phase1.modes.length - 1)];
     return runStrategy(ev, space, { x: start.x, score: start.score }, s, r, onTrial(r), signal);
   }));
+  return finishSynthesis(ev, creature, s, phase1, phase2, seen, options);
+}
+
+/** Phase 1's part of a result: its distinct modes (best first) and counts. */
+export type Phase1 = Pick<RandomPhase, 'modes' | 'failedTrials' | 'fellTrials'>;
+
+/**
+ * After phase 2: the finalists, their trust verdicts, the final score and the gait with its
+ * provenance. A merge of sharded restarts (issue 12) ends here too, from the same phase 1 and runs.
+ */
+export async function finishSynthesis(ev: Evaluator, creature: CreatureFile, s: SynthSettings, phase1: Phase1, phase2: SearchRun[], seen: Seen[],
+  options: { signal?: AbortSignal; onProgress?: (p: SynthProgress) => void } & RecheckOptions = {}): Promise<SynthResult> {
+  const { signal, onProgress } = options;
+  const space = makeSpace(compile(creature), s.space);
+  const randomBestScore = phase1.modes[0].score;
+  const total = phase2.length * s.trials;
   // The finalists, best objective first; without requireRobust only the first is assessed.
   const finals = finalists(space, phase2.map((r) => r.best), seen, options.requireRobust ? options.finalists ?? DEFAULT_FINALISTS : 1);
   const check = await recheckFinalists(creature, finals.map((f) => toGaitFile(space, creature.name, f.x)), finals.map((f) => f.score),
