@@ -25,7 +25,7 @@ commands:
   phase --creature FILE --gait FILE [--x VAR] [--y VAR] …                        a phase diagram (Fig. 13)
   period --creature FILE --gait FILE [--cycles N] [--var VAR] …                  period and Lyapunov exponent
   bifurcation --creature FILE --gait FILE --param PATH --from A --to B …         a bifurcation diagram (§5)
-  merge DIR… --out DIR [--list-missing]      put the shards of a sweep or bifurcation --shard I/N together (docs/cluster.md)
+  merge DIR… --out DIR [--list-missing]      put the shards of sweep, bifurcation, experiment, synth --shard I/N together (docs/cluster.md)
   trust --creature FILE --gait FILE [--dt S] [--members M] …                     the gait's trust verdict: robust, knife-edge, chaotic or fell
   export --creature FILE --gait FILE --format bvh|csv|json --out FILE [--fps N] [--cycle | --from S --to S] [--in-place]
            the motion at an exact frame rate, one span or one seamless loop (docs/export.md)

@@ -19,7 +19,7 @@ import { mergeExperiment } from './merge-experiment.ts';
 import { mergeSynth } from './synth-shard.ts';
 
 export const MERGE_USAGE = `usage: windup merge DIR… --out DIR [--list-missing]
-Reads every shard-I-of-N.json (or .json.gz) in the DIRs (the --out folders of windup sweep|bifurcation|experiment --shard I/N), checks they are one job
+Reads every shard-I-of-N.json (or .json.gz) in the DIRs (the --out folders of windup sweep|bifurcation|experiment|synth --shard I/N), checks they are one job
 (same command, settings, inputs and app version) with each of the N shards exactly once, and writes into --out exactly the files
 and summary the unsharded command writes. --list-missing: print the missing shard indices on one line (empty if none), exit 0.
 Limits: ${MAX_SHARDS} shards, ${MAX_SHARD_BYTES / (1024 * 1024)} MB per shard file, ${MAX_MERGE_BYTES / (1024 * 1024)} MB in all.`;

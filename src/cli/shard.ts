@@ -20,6 +20,7 @@ export const SHARD_USAGE = `--shard I/N (0 ≤ I < N ≤ ${MAX_SHARDS}): compute
 shard-I-of-N.json in --out (put the shards together with windup merge). Without --shard, a Slurm array task is a shard
 when SLURM_ARRAY_TASK_ID and SLURM_ARRAY_TASK_COUNT are set: I = SLURM_ARRAY_TASK_ID − SLURM_ARRAY_TASK_MIN (0 if unset), N = the count;
 a Kubernetes Indexed Job's pod when JOB_COMPLETION_INDEX is set: I = JOB_COMPLETION_INDEX, N = --shards N or WINDUP_SHARDS.
+--shard none: the whole job even where those variables are set (an array task that is not a shard).
 --shard-format json|json.gz (default json): json.gz writes the same document gzip-compressed, shard-I-of-N.json.gz (merge reads both).`;
 
 const INDEX = /^\d{1,9}$/;
@@ -35,6 +36,11 @@ function shardFrom(i: string, n: string, what: string): Shard {
 /** --shard I/N, else the Slurm array task's own index and count, else a Kubernetes Indexed Job's
  *  JOB_COMPLETION_INDEX with N from --shards (or WINDUP_SHARDS), else no shard (the whole job). */
 export function shardOf(text: string | undefined, shards?: string, env: NodeJS.ProcessEnv = process.env): Shard | undefined {
+  // --shard none: the whole job even inside an array task (one seed per task, say).
+  if (text !== undefined && text.trim() === 'none') {
+    if (shards !== undefined) throw new UserError('--shards: not with --shard none');
+    return undefined;
+  }
   if (text !== undefined) {
     if (shards !== undefined) throw new UserError('--shards: only with JOB_COMPLETION_INDEX, not with --shard I/N (which names N itself)');
     const m = /^([^/]*)\/([^/]*)$/.exec(text.trim());

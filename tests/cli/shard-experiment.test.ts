@@ -69,6 +69,9 @@ describe('Kubernetes Indexed Job variables', () => {
     process.env.WINDUP_SHARDS = '3';
     await run(SMALL, join(root, 'b'));
     expect(readdirSync(join(root, 'b'))).toEqual(['shard-1-of-3.json']);
+    // --shard none: the whole job inside the Indexed Job (a pod that is not a shard).
+    await run([...SMALL, '--shard', 'none'], join(root, 'whole'));
+    expect(readdirSync(join(root, 'whole')).sort()).toEqual(['fig6.csv', 'fig6.json', 'fig6.svg']);
     delete process.env.WINDUP_SHARDS;
     expectUserError(await windup(...SMALL, '--out', join(root, 'c')), 'JOB_COMPLETION_INDEX: is set but N is not');
     process.env.JOB_COMPLETION_INDEX = '2';
