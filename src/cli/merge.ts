@@ -8,20 +8,23 @@ import type { BifurcationColumn } from '../analysis/bifurcation.ts';
 import type { SweepRow } from '../analysis/sweep.ts';
 import { MAX_MERGE_BYTES, MAX_PROBLEMS_SHOWN, MAX_SHARD_BYTES, MAX_SHARDS } from '../limits.ts';
 import { APP_VERSION } from '../version.ts';
-import { BIFURCATION_OUTPUTS, SWEEP_OUTPUTS, bifurcationFlags, bifurcationPlan, sweepFlags, sweepPlan, writeBifurcation, writeSweep,
+import { BIFURCATION_OUTPUTS, SWEEP_OUTPUTS, bifurcationFlags, bifurcationPlan, sweepFlags, sweepItems, sweepPlan, writeBifurcation, writeSweep,
   type BifurcationSettings, type SweepSettings } from './analysis.ts';
 import { filesFromText, outputDir, probeOutputs } from './analysis-io.ts';
 import { fsReason, UserError } from './errors.ts';
-import { readInputText } from './read-input.ts';
-import { SHARD_FORMAT, decodeNumber, inputsHash, shardIndices, type ShardFile } from './shard.ts';
+import { readInputBytes, readInputText } from './read-input.ts';
+import { gunzipSync } from 'node:zlib';
+import { SHARD_COMMANDS, SHARD_FORMAT, decodeNumber, inputsHash, shardIndices, type ShardFile } from './shard.ts';
+import { mergeExperiment } from './merge-experiment.ts';
+import { mergeSynth } from './synth-shard.ts';
 
 export const MERGE_USAGE = `usage: windup merge DIR… --out DIR [--list-missing]
-Reads every shard-I-of-N.json in the DIRs (the --out folders of windup sweep|bifurcation --shard I/N), checks they are one job
+Reads every shard-I-of-N.json (or .json.gz) in the DIRs (the --out folders of windup sweep|bifurcation|experiment|synth --shard I/N), checks they are one job
 (same command, settings, inputs and app version) with each of the N shards exactly once, and writes into --out exactly the files
 and summary the unsharded command writes. --list-missing: print the missing shard indices on one line (empty if none), exit 0.
 Limits: ${MAX_SHARDS} shards, ${MAX_SHARD_BYTES / (1024 * 1024)} MB per shard file, ${MAX_MERGE_BYTES / (1024 * 1024)} MB in all.`;
 
-const SHARD_NAME = /^shard-(\d{1,9})-of-(\d{1,9})\.json$/;
+const SHARD_NAME = /^shard-(\d{1,9})-of-(\d{1,9})\.json(\.gz)?$/;
 
 interface MergeArgs { dirs: string[]; out: string | undefined; listMissing: boolean }
 
@@ -59,14 +62,25 @@ function shardPaths(dirs: readonly string[]): string[] {
       if (seen.size > MAX_SHARDS) throw new UserError(`merge: more than ${MAX_SHARDS} shard files`);
     }
   }
-  if (seen.size === 0) throw new UserError(`merge: no shard-*-of-*.json files in ${dirs.join(', ')}`);
+  if (seen.size === 0) throw new UserError(`merge: no shard-*-of-*.json(.gz) files in ${dirs.join(', ')}`);
   return [...seen];
+}
+
+/** A shard file's JSON text: as written, or gunzipped (.json.gz), within `max` bytes either way. */
+function shardText(file: string, max: number): string {
+  if (!file.endsWith('.gz')) return readInputText(file, 'merge', max);
+  const bytes = readInputBytes(file, 'merge', max);
+  try {
+    return new TextDecoder('utf-8', { fatal: true }).decode(gunzipSync(bytes, { maxOutputLength: max }));
+  } catch (e) {
+    throw new UserError(`merge: ${file}: not a gzip-compressed shard within ${max / (1024 * 1024)} MB (${(e as Error).message})`);
+  }
 }
 
 const isInt = (x: unknown) => Number.isSafeInteger(x) && (x as number) >= 0;
 
 function readShard(file: string, budget: { left: number }): ShardFile {
-  const text = readInputText(file, 'merge', Math.min(MAX_SHARD_BYTES, budget.left));
+  const text = shardText(file, Math.min(MAX_SHARD_BYTES, budget.left));
   budget.left -= Buffer.byteLength(text);
   let j: ShardFile;
   try {
@@ -76,7 +90,7 @@ function readShard(file: string, budget: { left: number }): ShardFile {
   }
   const bad = (what: string) => new UserError(`merge: ${file}: ${what}`);
   if (j === null || typeof j !== 'object' || j.format !== SHARD_FORMAT) throw bad(`not a shard file (format must be "${SHARD_FORMAT}")`);
-  if (j.command !== 'sweep' && j.command !== 'bifurcation') throw bad('command: must be "sweep" or "bifurcation"');
+  if (!SHARD_COMMANDS.includes(j.command)) throw bad(`command: must be one of ${SHARD_COMMANDS.join(', ')}`);
   if (!(isInt(j.of) && j.of >= 1 && j.of <= MAX_SHARDS && isInt(j.shard) && j.shard < j.of)) throw bad(`shard, of: must be 0 ≤ shard < of ≤ ${MAX_SHARDS}`);
   const m = SHARD_NAME.exec(path.basename(file))!;
   if (Number(m[1]) !== j.shard || Number(m[2]) !== j.of) throw bad(`holds shard ${j.shard} of ${j.of}, not what its name says`);
@@ -90,7 +104,7 @@ function listed(xs: number[]): string {
   return xs.length > MAX_PROBLEMS_SHOWN ? `${shown} and ${xs.length - MAX_PROBLEMS_SHOWN} more` : shown;
 }
 
-export function mergeCommand(argv: readonly string[]): string {
+export async function mergeCommand(argv: readonly string[]): Promise<string> {
   const args = parseMergeArgs(argv);
   const budget = { left: MAX_MERGE_BYTES };
   const shards = shardPaths(args.dirs).map((file) => ({ file, s: readShard(file, budget) }));
@@ -117,7 +131,7 @@ export function mergeCommand(argv: readonly string[]): string {
   if (ref.s.version !== APP_VERSION) throw new UserError(`merge: the shards were made by Windup ${ref.s.version}; this is ${APP_VERSION} (run them again)`);
   const ordered = [...byIndex.values()].sort((a, b) => a.s.shard - b.s.shard);
   try {
-    return writeMerged(ordered, outputDir(args.out));
+    return await writeMerged(ordered, outputDir(args.out));
   } catch (err) {
     // The hash covers the inputs and settings, not the computed rows: a row edited by hand (or a
     // file damaged in transit) must end as one line naming the problem, not a stack trace.
@@ -126,12 +140,14 @@ export function mergeCommand(argv: readonly string[]): string {
   }
 }
 
-function writeMerged(shards: { file: string; s: ShardFile }[], dir: string): string {
+function writeMerged(shards: { file: string; s: ShardFile }[], dir: string): string | Promise<string> {
   const first = shards[0];
   const { command, settings } = first.s;
   if (typeof first.s.creature !== 'string' || typeof first.s.gait !== 'string') throw new UserError(`merge: ${first.file}: creature, gait: must be the input texts`);
   const text = { creature: first.s.creature, gait: first.s.gait };
   if (inputsHash(command, settings, text) !== first.s.inputsHash) throw new UserError(`merge: ${first.file}: inputsHash does not match its settings and inputs`);
+  if (command === 'experiment') return mergeExperiment(shards, text.creature, dir);
+  if (command === 'synth') return mergeSynth(shards, text.creature, dir);
   const files = filesFromText(text.creature, text.gait, `${first.file}: creature`, `${first.file}: gait`);
   const again = <T>(f: () => T): T => {
     try {
@@ -144,9 +160,10 @@ function writeMerged(shards: { file: string; s: ShardFile }[], dir: string): str
   const plan = command === 'sweep' ? again(() => sweepPlan(sweepFlags(settings as SweepSettings), files))
     : again(() => bifurcationPlan(bifurcationFlags(settings as BifurcationSettings), files));
   if (JSON.stringify(plan.settings) !== JSON.stringify(settings)) throw new UserError(`merge: ${first.file}: settings: not as the command records them`);
-  const rows: unknown[] = new Array(plan.values.length);
+  const count = command === 'sweep' ? sweepItems(plan as ReturnType<typeof sweepPlan>) : plan.values.length;
+  const rows: unknown[] = new Array(count);
   for (const { file, s } of shards) {
-    const want = shardIndices(plan.values.length, { index: s.shard, count: s.of });
+    const want = shardIndices(count, { index: s.shard, count: s.of });
     if (JSON.stringify(want) !== JSON.stringify(s.indices)) throw new UserError(`merge: ${file}: indices: not those of shard ${s.shard} of ${s.of}`);
     want.forEach((k, i) => (rows[k] = s.rows[i]));
   }
