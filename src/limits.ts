@@ -121,6 +121,10 @@ export const MAX_EXPORT_VALUES = 10_000_000;
 export const MAX_EXPORT_FPS = 1000;
 /** Control cycles a seamless loop may span (n periods chosen so n·period is a whole number of frames). */
 export const MAX_LOOP_CYCLES = 64;
+/** Starts a loop that no whole number of frames closes may be tried at, across one control cycle
+ *  (cycle.ts): every time step of a cycle up to 4096 steps (0.41 s at dt 1e-4 s), else evenly
+ *  spaced whole steps; each costs 2 × 3 numbers per link and one comparison. */
+export const MAX_LOOP_PHASES = 4096;
 /** Strobe / film strip (issue 11): copies in one picture (the paper's Figs. 9–10 show about a
  *  dozen), and the time between copies, s (at least a few steps; at most a minute). */
 export const MAX_STROBE_COPIES = 100;

@@ -13,6 +13,7 @@ import { MAX_SECTION_SECONDS, MIN_KEPT_CYCLES } from '../analysis/trust.ts';
 import { MAX_LOOP_CYCLES } from '../limits.ts';
 import type { Controller, Model } from '../sim/index.ts';
 import type { FrameTable } from './frames.ts';
+import { bestLoopStart } from './loop-phase.ts';
 
 /** Control cycles of the section by default, as the trust verdict's (the first half only settles,
  *  for the detection); fewer for a slow gait (at most MAX_SECTION_SECONDS simulated). */
@@ -33,7 +34,7 @@ export type CycleResult =
     found: true;
     period: number; // control cycles per period (1: the gait's own, 2: a limp, …)
     cycles: number; // control cycles in the loop, a multiple of `period`
-    startCycle: number; // the section sample (control cycle) the loop starts at
+    startCycle: number; // the section sample (control cycle) the steady part starts at
     from: number; // s, exact simulated time of the loop's first frame
     to: number; // s, from + frames/fps: the loop's last frame, the first one again
     frames: number; // frame intervals in the loop (the file has frames + 1 frames)
@@ -42,6 +43,13 @@ export type CycleResult =
     /** When no n ≤ MAX_LOOP_CYCLES fits within LOOP_FRAME_SLACK: the frame rate at which this loop
      *  is a whole number of frames (frames/seconds), else null. */
     closingFps: number | null;
+    /** s, how far after the section sample the loop starts: 0 when it fits; otherwise the start
+     *  within the next control cycle with the smallest loop error (loop-phase.ts). */
+    shift?: number;
+    /** Starts tried for that choice (absent when the loop fits), and the loop error measured there
+     *  (what loopError gives for the exported frames). */
+    phases?: number;
+    measured?: { position: number; angleDeg: number };
   }
   | { found: false; reason: string; cycles: number };
 
@@ -51,8 +59,19 @@ export interface CycleOptions {
   cycles?: number;
 }
 
+/** The frame-rate-free part of a cycle: the period and where the steady part starts (its section
+ *  times), or why there is none. One per gait, reusable at any fps (loopAt). */
+export type SteadyCycle =
+  | { found: true; period: number; start: number; times: number[]; cycles: number; dt: number }
+  | { found: false; reason: string; cycles: number };
+
 /** Finds the steady cycle of `ctrl` on `model` and the span of a seamless loop at `fps`. */
 export function findCycle(model: Model, ctrl: Controller, fps: number, o: CycleOptions = {}): CycleResult {
+  return loopAt(model, ctrl, steadyCycle(model, ctrl, o), fps);
+}
+
+/** The period of `ctrl` on `model` and the section sample its steady part starts at. */
+export function steadyCycle(model: Model, ctrl: Controller, o: CycleOptions = {}): SteadyCycle {
   let gaitPeriod = 0;
   for (let k = 0; k < ctrl.nState; k++) gaitPeriod += ctrl.durations[k];
   const cycles = Math.min(o.cycles ?? EXPORT_SECTION_CYCLES, Math.floor(MAX_SECTION_SECONDS / gaitPeriod));
@@ -60,7 +79,8 @@ export function findCycle(model: Model, ctrl: Controller, fps: number, o: CycleO
   if (cycles - transient < MIN_KEPT_CYCLES) {
     return { found: false, cycles, reason: `the gait's cycle (${gaitPeriod} s) is too long to check for a period (fewer than ${MIN_KEPT_CYCLES} cycles in ${MAX_SECTION_SECONDS} s)` };
   }
-  const sec = poincareSection(model, ctrl, cycles, [], { dt: o.dt });
+  const dt = o.dt ?? model.dt;
+  const sec = poincareSection(model, ctrl, cycles, [], { dt });
   if (sec.failed) return { found: false, cycles, reason: `the trial failed: ${sec.reason}` };
   const floor = sectionTolerance(model.nDof);
   const kept = sec.states.slice(transient);
@@ -76,6 +96,14 @@ export function findCycle(model: Model, ctrl: Controller, fps: number, o: CycleO
   let start = steadyStart(sec.states, p, floor, model.nDof - 1, 1);
   if (start > times.length / 2) start = steadyStart(sec.states, p, floor, model.nDof - 1, 10);
   start = Math.min(start, times.length - 1 - p);
+  return { found: true, period: p, start, times, cycles, dt };
+}
+
+/** The loop at `fps` in a steady cycle: n cycles, n a multiple of the period, that last a whole
+ *  number of frames; if none does, the start within one control cycle that closes best. */
+export function loopAt(model: Model, ctrl: Controller, st: SteadyCycle, fps: number): CycleResult {
+  if (!st.found) return st;
+  const { period: p, start, times, cycles, dt } = st;
   let best: { n: number; frames: number; mismatch: number } | null = null;
   for (let n = p; n <= MAX_LOOP_CYCLES && start + n < times.length; n += p) {
     const seconds = times[start + n] - times[start];
@@ -85,9 +113,21 @@ export function findCycle(model: Model, ctrl: Controller, fps: number, o: CycleO
     if (best && best.mismatch * fps <= LOOP_FRAME_SLACK) break;
   }
   if (!best) return { found: false, cycles, reason: `period ${p} found, but the steady part (from cycle ${start}) is too short for one loop at ${fps} fps` };
-  const from = times[start], seconds = times[start + best.n] - from;
+  const seconds = times[start + best.n] - times[start];
+  const fits = best.mismatch * fps <= LOOP_FRAME_SLACK;
+  let from = times[start], shift = 0, phases: number | undefined, measured: { position: number; angleDeg: number } | undefined;
+  if (!fits) {
+    const s0 = Math.round(times[start] / dt), s1 = Math.round(times[start + 1] / dt);
+    const b = bestLoopStart(model, ctrl, s0, Math.max(1, s1 - s0), best.frames, fps, dt);
+    if (b) {
+      from = b.from;
+      shift = b.from - times[start];
+      phases = b.candidates;
+      measured = { position: b.position, angleDeg: b.angleDeg };
+    }
+  }
   return { found: true, period: p, cycles: best.n, startCycle: start, from, to: from + best.frames / fps, frames: best.frames,
-    seconds, mismatch: best.mismatch, closingFps: best.mismatch * fps > LOOP_FRAME_SLACK ? best.frames / seconds : null };
+    seconds, mismatch: best.mismatch, closingFps: fits ? null : best.frames / seconds, shift, phases, measured };
 }
 
 /** The first section sample from which every sample equals the one p later (STEADY_* × scale). */
