@@ -1,8 +1,9 @@
 // One seamless cycle: for the shipped periodic gaits the loop found closes (last frame = first
 // within 1 mm and 0.5°, the bound), spans whole frames and a multiple of the period; in
-// place, the root ends where it started; a chaotic gait is reported as having no cycle.
+// place, the root ends where it started; a loop no whole number of frames fits starts where it
+// closes best; a chaotic gait is reported as having no cycle. (Every shipped gait: loop-shipped.test.ts.)
 import { describe, expect, it } from 'vitest';
-import { findCycle, loopError, removeTravel } from '../../src/export/cycle.ts';
+import { findCycle, loopAt, loopError, removeTravel, steadyCycle } from '../../src/export/cycle.ts';
 import { sampleFrames } from '../../src/export/frames.ts';
 import { scene } from './files.ts';
 
@@ -45,6 +46,24 @@ describe('the seamless cycle', () => {
     expect(e.position).toBeLessThanOrEqual(1e-3);
     expect(e.angleDeg).toBeLessThanOrEqual(0.5);
   });
+
+  it('when no whole number of frames fits, the loop starts where it closes best: cheetah-synth, period 5, its wrap a touchdown', () => {
+    const s = scene('cheetah', 'cheetah-synth');
+    const st = steadyCycle(s.model, s.ctrl);
+    const c = loopAt(s.model, s.ctrl, st, FPS);
+    if (!c.found || !st.found) throw new Error('no cycle');
+    expect(c.closingFps).not.toBeNull(); // 45 cycles are 350.03 frames: no multiple of 5 ≤ 64 fits
+    const at = (from: number) => loopError(sampleFrames(s.creature, s.model, s.ctrl, { fps: FPS, from, to: from + c.frames / FPS }));
+    const section = at(st.times[c.startCycle]), chosen = at(c.from);
+    expect(section.position).toBeGreaterThan(1e-3); // at the wrap the 0.87-ms mismatch is a visible jump…
+    expect(Math.max(chosen.position / 1e-3, chosen.angleDeg / 0.5)).toBeLessThan(Math.max(section.position / 1e-3, section.angleDeg / 0.5));
+    expect(chosen.position).toBeLessThanOrEqual(1e-3); // …the start chosen within the next cycle closes
+    expect(chosen.angleDeg).toBeLessThanOrEqual(0.5);
+    expect(c.phases).toBe(Math.round((st.times[c.startCycle + 1] - st.times[c.startCycle]) / s.model.dt)); // every step of that cycle tried
+    expect(Math.abs(c.from / s.model.dt - Math.round(c.from / s.model.dt))).toBeLessThan(1e-6); // a whole step
+    const again = loopAt(s.model, s.ctrl, st, FPS);
+    expect(again.found && again.from).toBe(c.from); // deterministic
+  }, 60_000);
 
   it('the loop error is a real measure: an arbitrary span of the hop does not close', () => {
     const s = scene('luxo', 'luxo-hop');
