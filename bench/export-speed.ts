@@ -10,7 +10,7 @@ import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { main } from '../src/cli/main.ts';
-import { findCycle, loopError } from '../src/export/cycle.ts';
+import { loopAt, loopError, steadyCycle } from '../src/export/cycle.ts';
 import { sampleFrames } from '../src/export/frames.ts';
 import { loadCreature, loadGait } from '../src/cli/simulate.ts';
 import { compile, compileGait } from '../src/sim/index.ts';
@@ -55,26 +55,41 @@ export async function exportSpeed(): Promise<Record<string, unknown>[]> {
   return rows;
 }
 
-/** cheetah-synth's loop (no whole number of frames fits its period-5 cycle, docs/export.md): the
- *  loop error of the same N frames started at 24 phases across one control cycle instead of at the
- *  section sample, each still frame k = the state at from + k/fps. Evidence for a fix in cycle.ts. */
-export function loopPhase(): Record<string, unknown> {
-  const creature = loadCreature(join(ROOT, 'public/creatures/cheetah.json'), '--creature'), model = compile(creature);
-  const s = { creature, model, ctrl: compileGait(model, loadGait(join(ROOT, 'public/gaits/cheetah-synth.json'), creature, '--gait')) };
-  const fps = 30, c = findCycle(s.model, s.ctrl, fps);
-  if (!c.found) return { gait: 'cheetah-synth', reason: c.reason };
-  const controlCycle = (c.to - c.from) / c.cycles, dt = s.model.dt, tries: { offsetS: number; mm: number; deg: number }[] = [];
-  for (let j = 0; j < 24; j++) {
-    const from = Math.round((c.from + (j / 24) * controlCycle) / dt) * dt;
-    const e = loopError(sampleFrames(s.creature, s.model, s.ctrl, { fps, from, to: from + c.frames / fps }));
-    tries.push({ offsetS: +(from - c.from).toFixed(4), mm: +(e.position * 1e3).toFixed(3), deg: +e.angleDeg.toFixed(3) });
+/** Loops no whole number of frames closes (docs/export.md, One seamless cycle): cheetah-synth
+ *  (period 5, its wrap a touchdown) and the inchworm (period 7) at 30, 24 and 60 fps. Per case the
+ *  loop error of the N frames started at the section sample (the old start) and at the start
+ *  findCycle chooses among the steps of one control cycle, the starts tried and the CPU seconds of
+ *  that choice (loopAt, the period found beforehand). Each error is loopError of sampleFrames. */
+export function loopPhase(): Record<string, unknown>[] {
+  const rows: Record<string, unknown>[] = [];
+  for (const [c, g] of [['cheetah', 'cheetah-synth'], ['inchworm', 'inchworm-crawl']]) {
+    const creature = loadCreature(join(ROOT, `public/creatures/${c}.json`), '--creature'), model = compile(creature);
+    const ctrl = compileGait(model, loadGait(join(ROOT, `public/gaits/${g}.json`), creature, '--gait'));
+    const st = steadyCycle(model, ctrl);
+    if (!st.found) {
+      rows.push({ gait: g, reason: st.reason });
+      continue;
+    }
+    for (const fps of [30, 24, 60]) {
+      const t0 = process.cpuUsage(), r = loopAt(model, ctrl, st, fps), cpu = process.cpuUsage(t0);
+      if (!r.found) {
+        rows.push({ gait: g, fps, reason: r.reason });
+        continue;
+      }
+      const err = (from: number) => {
+        const e = loopError(sampleFrames(creature, model, ctrl, { fps, from, to: from + r.frames / fps }));
+        return { mm: +(e.position * 1e3).toFixed(4), deg: +e.angleDeg.toFixed(4) };
+      };
+      rows.push({ gait: g, fps, cycles: r.cycles, frames: r.frames, mismatchMs: +(r.mismatch * 1e3).toFixed(3), closingFps: r.closingFps && +r.closingFps.toFixed(4),
+        atSection: { from: +st.times[r.startCycle].toFixed(4), ...err(st.times[r.startCycle]) },
+        chosen: { from: +r.from.toFixed(4), shiftS: +(r.shift ?? 0).toFixed(4), ...err(r.from) }, startsTried: r.phases ?? 1,
+        choiceCpuSeconds: +((cpu.user + cpu.system) / 1e6).toFixed(3) });
+    }
   }
-  const score = (t: { mm: number; deg: number }) => Math.max(t.mm / 1, t.deg / 0.5);
-  const best = tries.reduce((a, b) => (score(b) < score(a) ? b : a));
-  return { gait: 'cheetah-synth', frames: c.frames, atSection: tries[0], best, withinBound: tries.filter((t) => score(t) <= 1).length, of: tries.length };
+  return rows;
 }
 
 if (process.argv[1] && fileURLToPath(import.meta.url) === process.argv[1]) {
   for (const r of await exportSpeed()) console.log(JSON.stringify(r));
-  console.log(JSON.stringify(loopPhase()));
+  for (const r of loopPhase()) console.log(JSON.stringify(r));
 }
