@@ -126,13 +126,13 @@ export const MAX_LOOP_CYCLES = 64;
 export const MAX_STROBE_COPIES = 100;
 export const MIN_STROBE_INTERVAL = 0.001;
 export const MAX_STROBE_INTERVAL = 60;
-/** The Export panel (issue 11): picture size, px (even, for H.264's 4:2:0), and the trial the
- *  scrubber covers, s (a found cycle may lengthen it to its end, up to MAX_TRIAL_SECONDS). */
-export const MIN_EXPORT_SIZE = 16;
-export const MAX_EXPORT_SIZE = 3840;
+/** The Export panel (issue 11): the trial the scrubber covers, s (a found cycle may lengthen it to
+ *  its end, up to MAX_TRIAL_SECONDS). */
 export const MAX_TIMELINE_SECONDS = 120;
-/** Drawn exports (Lottie, SVG, sprites, GIF): the picture's width and height in px (4096 is a 4K
- *  frame's width); the pixels one raster export may draw in all (frames × width × height: 2.5e8 is
+/** Every drawn export (Lottie, SVG, sprites, GIF, the strobe, and the panel's video): the picture's
+ *  width and height in whole px, one pair for the CLI and the app (4096 is a 4K frame's width; a
+ *  video's size must also be even, for its 4:2:0 colour, and a codec may refuse a size: the panel
+ *  asks the browser's WebCodecs); the pixels one raster export may draw in all (frames × width × height: 2.5e8 is
  *  1085 frames of 640 × 360, a few seconds of the software rasteriser); a sprite sheet at most
  *  MAX_SPRITE_SHEET_PX on a side (the texture size most GPUs take) and MAX_SPRITE_SHEET_PIXELS in
  *  all (its RGBA buffer 128 MiB). */

@@ -4,7 +4,7 @@
 // frame comes from sampleFrames (the deterministic core), so the panel's CSV equals the CLI's.
 import { findCycle, loopError, removeTravel, type CycleResult, type LoopError } from '../../export/cycle.ts';
 import { ExportError, sampleFrames, type FrameSpan, type FrameTable } from '../../export/frames.ts';
-import { EXPORT_FORMATS, type DrawOptions } from '../../export/registry.ts';
+import { EXPORT_FORMATS, type DrawOptions, type ExportPart } from '../../export/registry.ts';
 import type { CreatureFile, GaitFile } from '../../formats/types.ts';
 import { compile, compileGait } from '../../sim/index.ts';
 
@@ -14,13 +14,19 @@ export type ExportJob =
   | { kind: 'timeline'; files: Files; fps: number; seconds: number }
   | { kind: 'cycle'; files: Files; fps: number }
   | { kind: 'span'; files: Files; span: FrameSpan; inPlace: boolean }
-  | { kind: 'encode'; files: Files; span: FrameSpan; inPlace: boolean; format: string; draw: DrawOptions; meta: Record<string, unknown> };
+  | {
+    kind: 'encode'; files: Files; span: FrameSpan; inPlace: boolean; format: string; draw: DrawOptions; meta: Record<string, unknown>;
+    /** The span is one seamless cycle: looping formats leave its closing frame out (the CLI's --cycle). */
+    loop: boolean;
+    /** The file name without its extension: a several-file format's parts are named after it. */
+    base: string;
+  };
 
 export type ExportReply =
   | { kind: 'timeline'; table: FrameTable }
   | { kind: 'cycle'; cycle: CycleResult }
   | { kind: 'span'; table: FrameTable; loop: LoopError }
-  | { kind: 'encode'; data: string | Uint8Array; frames: number; loop: LoopError };
+  | { kind: 'encode'; data: string | Uint8Array; parts?: ExportPart[]; frames: number; loop: LoopError };
 
 /** An export that failed, with the setting to blame (fps, from, to, strobe-count …) or null. */
 export interface JobError { message: string; field: string | null }
@@ -47,8 +53,10 @@ export function runExportJob(job: ExportJob): ExportReply {
       const format = EXPORT_FORMATS.get(job.format);
       if (!format) throw new ExportError(`format: ${job.format} is not one of ${[...EXPORT_FORMATS.keys()].join(', ')}`, 'format');
       const t = table(job.files, job.span, job.inPlace);
-      const data = format.encode({ creature: job.files.creature, table: t, meta: job.meta, draw: job.draw });
-      return { kind: 'encode', data, frames: t.count, loop: loopError(t) };
+      const input = { creature: job.files.creature, table: t, meta: job.meta, draw: job.draw, loop: job.loop };
+      const parts = format.parts?.(input, job.base);
+      const data = parts ? parts[0].data : format.encode(input);
+      return { kind: 'encode', data, parts, frames: t.count, loop: loopError(t) };
     }
   }
 }

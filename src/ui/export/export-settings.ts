@@ -1,14 +1,20 @@
-// The Export panel's settings: frame rate, the trial the scrubber covers, picture size, background,
-// camera, in place, the format (the registry's, so formats added there appear here, plus video) and
-// the strobe's copies and interval. `read` checks each against src/limits.ts and names the field.
+// The Export panel's settings: frame rate, the trial the scrubber covers, in place, the picture
+// (size, background, camera: for the drawn formats, video and the strobe), the format (the
+// registry's, so formats added there appear here, plus video) and the strobe's copies and interval.
+// `read` checks each against src/limits.ts and names the field; the picture is checked by the
+// core's own checkDraw (the CLI's rule), and only when the export draws.
+import { checkDraw } from '../../export/draw-style.ts';
 import { EXPORT_FORMATS, type DrawOptions } from '../../export/registry.ts';
-import { MAX_EXPORT_FPS, MAX_EXPORT_SIZE, MAX_STROBE_COPIES, MAX_STROBE_INTERVAL, MAX_TIMELINE_SECONDS, MIN_EXPORT_SIZE, MIN_STROBE_INTERVAL } from '../../limits.ts';
+import { MAX_DRAW_PX, MAX_EXPORT_FPS, MAX_STROBE_COPIES, MAX_STROBE_INTERVAL, MAX_TIMELINE_SECONDS, MIN_DRAW_PX, MIN_STROBE_INTERVAL } from '../../limits.ts';
 import { h } from '../app/dom.ts';
+import { JobFailed } from './export-client.ts';
 import type { CameraMode } from './frame-draw.ts';
 import { VIDEO_CHOICES } from './video-choices.ts';
 
 /** Registry formats listed by their own buttons rather than in the format list. */
 const OWN_SECTION = new Set(['strobe-svg']);
+
+const videoLabel = (label: string) => `${label} (exact frame rate)`;
 
 export interface Settings {
   fps: number;
@@ -28,6 +34,9 @@ export class SettingsForm {
   readonly strobeEl: HTMLElement;
   readonly format: HTMLSelectElement;
   readonly inPlace: HTMLInputElement;
+  /** The picture's fields, greyed out while a format that draws nothing is chosen. */
+  private readonly picture: HTMLFieldSetElement;
+  private readonly pictureNote: HTMLElement;
   private readonly inputs: Record<string, HTMLInputElement | HTMLSelectElement> = {};
 
   constructor() {
@@ -44,23 +53,29 @@ export class SettingsForm {
     };
     this.format = select('format', 'Format', []).s;
     for (const f of EXPORT_FORMATS.values()) if (!OWN_SECTION.has(f.id)) this.format.append(new Option(f.label, f.id));
-    for (const v of VIDEO_CHOICES) this.format.append(new Option(`${v.label} (exact frame rate)`, v.id));
+    for (const v of VIDEO_CHOICES) this.format.append(new Option(videoLabel(v.label), v.id));
     this.inPlace = h('input', { type: 'checkbox', 'data-testid': 'export-in-place' });
     const colour = h('input', { type: 'color', value: '#ffffff', 'data-testid': 'export-bg-colour', 'aria-label': 'Background colour' });
     this.inputs['bg-colour'] = colour;
     const bg = select('background', 'Background', [['colour', 'colour'], ['transparent', 'transparent (PNG, SVG)']]);
     bg.s.addEventListener('change', () => (colour.disabled = bg.s.value !== 'colour'));
+    this.pictureNote = h('span', { class: 'hint', 'data-testid': 'export-picture-note' });
+    this.picture = h('fieldset', { class: 'export-picture', 'data-testid': 'export-picture' },
+      h('legend', {}, 'Picture ', this.pictureNote),
+      h('div', { class: 'row' },
+        num('width', 'Width (px)', '640', { min: MIN_DRAW_PX, max: MAX_DRAW_PX, step: 2 }),
+        num('height', 'Height (px)', '360', { min: MIN_DRAW_PX, max: MAX_DRAW_PX, step: 2 }),
+        bg.wrap, colour,
+        select('camera', 'Camera (video, preview)', [['follow', 'follows (mean speed)'], ['fixed', 'fixed']]).wrap));
     this.el = h('div', { class: 'export-settings' },
       h('div', { class: 'row' },
         num('fps', 'Frames / s', '30', { min: 1, max: MAX_EXPORT_FPS, step: 'any' }),
         num('seconds', 'Trial (s)', '4', { min: 0.1, max: MAX_TIMELINE_SECONDS, step: 'any' }),
         h('label', { class: 'check' }, this.inPlace, ' in place (remove the travel)')),
-      h('div', { class: 'row' },
-        num('width', 'Width (px)', '640', { min: MIN_EXPORT_SIZE, max: MAX_EXPORT_SIZE, step: 2 }),
-        num('height', 'Height (px)', '360', { min: MIN_EXPORT_SIZE, max: MAX_EXPORT_SIZE, step: 2 }),
-        bg.wrap, colour,
-        select('camera', 'Camera', [['follow', 'follows (mean speed)'], ['fixed', 'fixed']]).wrap),
-      h('label', { class: 'field wide' }, h('span', { text: 'Format' }), this.format));
+      h('label', { class: 'field wide' }, h('span', { text: 'Format' }), this.format),
+      this.picture);
+    this.format.addEventListener('change', () => this.showPicture());
+    this.showPicture();
     this.strobeEl = h('div', { class: 'row' },
       num('strobe-count', 'Copies', '8', { min: 1, max: MAX_STROBE_COPIES, step: 1 }),
       num('strobe-interval', 'Every (s)', '', { min: MIN_STROBE_INTERVAL, max: MAX_STROBE_INTERVAL, step: 'any', placeholder: 'spread' }));
@@ -69,11 +84,10 @@ export class SettingsForm {
   /** Marks video choices this browser cannot encode as unavailable (listed, not selectable). */
   markVideo(support: Map<string, boolean>): void {
     for (const o of this.format.options) {
-      const ok = support.get(o.value);
-      if (ok === false) {
-        o.disabled = true;
-        o.textContent = `${VIDEO_CHOICES.find((v) => v.id === o.value)!.label}: not available in this browser`;
-      }
+      const ok = support.get(o.value), label = VIDEO_CHOICES.find((v) => v.id === o.value)?.label;
+      if (ok === undefined || !label) continue;
+      o.disabled = !ok;
+      o.textContent = ok ? videoLabel(label) : `${label}: not available in this browser`;
     }
   }
 
@@ -83,7 +97,33 @@ export class SettingsForm {
     this.inPlace.addEventListener('change', () => fn('in-place'));
   }
 
-  read(): Read {
+  /** Whether the chosen format draws the creature (a drawn registry format, or video). */
+  draws(): boolean {
+    return EXPORT_FORMATS.get(this.format.value)?.drawn === true || VIDEO_CHOICES.some((c) => c.id === this.format.value);
+  }
+
+  /** Greys out the picture's fields for a format that draws nothing (they still set the strobe). */
+  private showPicture(): void {
+    const draws = this.draws();
+    this.picture.classList.toggle('unused', !draws);
+    this.picture.dataset.used = String(draws);
+    this.pictureNote.textContent = draws ? '' : `(not used by ${EXPORT_FORMATS.get(this.format.value)?.id.toUpperCase() ?? 'this format'}, which draws nothing; the strobe below uses it)`;
+  }
+
+  /** The settings, or a JobFailed naming the bad field; the picture is checked when `picture`
+   *  (by default: when the chosen format draws). */
+  settings(picture = this.draws()): Settings {
+    const r = this.read(picture);
+    if (!r.ok) throw new JobFailed({ message: r.message, field: r.field });
+    return r.value;
+  }
+
+  /** Lengthens the trial the scrubber covers to reach `t` s (a found cycle ending after it). */
+  lengthenTrial(t: number): void {
+    this.inputs.seconds.value = String(Math.ceil(t * 10) / 10);
+  }
+
+  read(picture = this.draws()): Read {
     const v = (k: string) => this.inputs[k].value.trim();
     const number = (k: string, label: string, min: number, max: number, integer = false): number | string => {
       const x = Number(v(k));
@@ -96,10 +136,11 @@ export class SettingsForm {
     if (typeof fps === 'string') return { ok: false, field: 'fps', message: fps.replace(String(Number.MIN_VALUE), '0') };
     const seconds = number('seconds', 'trial', 0.1, MAX_TIMELINE_SECONDS);
     if (typeof seconds === 'string') return { ok: false, field: 'seconds', message: seconds };
-    const width = number('width', 'width', MIN_EXPORT_SIZE, MAX_EXPORT_SIZE, true);
-    if (typeof width === 'string') return { ok: false, field: 'width', message: width };
-    const height = number('height', 'height', MIN_EXPORT_SIZE, MAX_EXPORT_SIZE, true);
-    if (typeof height === 'string') return { ok: false, field: 'height', message: height };
+    const px = (k: string) => (v(k) === '' ? NaN : Number(v(k)));
+    const background = v('background') === 'transparent' ? null : v('bg-colour');
+    const draw = { width: px('width'), height: px('height'), background };
+    const bad = picture ? checkDraw(draw) : null;
+    if (bad) return { ok: false, field: bad.slice(0, bad.indexOf(':')), message: bad };
     const count = number('strobe-count', 'copies', 1, MAX_STROBE_COPIES, true);
     if (typeof count === 'string') return { ok: false, field: 'strobe-count', message: count };
     let interval: number | null = null;
@@ -108,8 +149,7 @@ export class SettingsForm {
       if (typeof i === 'string') return { ok: false, field: 'strobe-interval', message: i };
       interval = i;
     }
-    const background = v('background') === 'transparent' ? null : v('bg-colour');
-    return { ok: true, value: { fps, seconds, draw: { width, height, background }, camera: v('camera') as CameraMode, inPlace: this.inPlace.checked,
+    return { ok: true, value: { fps, seconds, draw, camera: v('camera') as CameraMode, inPlace: this.inPlace.checked,
       format: this.format.value, strobeCount: count, strobeInterval: interval } };
   }
 }
