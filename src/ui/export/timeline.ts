@@ -79,7 +79,7 @@ export class ExportTimeline {
   /** The settings changed: a sampled span is stale; a cycle's frame count is for its fps. */
   settingsChanged(key: string): void {
     this.cached = null;
-    if (key === 'fps' || key === 'seconds' || key === 'background') void this.refresh();
+    if (key === 'fps' || key === 'seconds' || key === 'background' || key === 'bg-colour') void this.refresh(); // the preview's background
     if (key === 'fps' && this.cycle) this.setSpan(this.span.from, this.span.to, null);
     this.render();
   }
