@@ -10,6 +10,7 @@ import { experimentSettings, experimentSpec, runExperiment } from '../src/search
 import { generateAndTest } from '../src/search/generate-and-test.ts';
 import { modifyAndTest, type SearchRun } from '../src/search/modify-and-test.ts';
 import { createNodePool } from '../src/search/node-pool.ts';
+import type { RaceRule } from '../src/search/race.ts';
 import { makeSpace } from '../src/search/space.ts';
 import type { SynthSettings } from '../src/search/synth.ts';
 import { compile, compileGait, runTrial } from '../src/sim/index.ts';
@@ -54,12 +55,13 @@ function bounderJob(members: number | null, dt = 1e-4) {
   return { creature: c.value, settings: s, job: { creature: c.value, space: s.space, trial: s.trial } };
 }
 
-async function climb(ev: Evaluator, members: number | null, x: Float64Array, trials: number, seed: number): Promise<{ run: SearchRun; seconds: number }> {
+async function climb(ev: Evaluator, members: number | null, x: Float64Array, trials: number, seed: number,
+  raceRule: RaceRule = DEFAULT_ENSEMBLE.raceRule!): Promise<{ run: SearchRun; seconds: number }> {
   const { creature, settings } = bounderJob(members);
   const space = makeSpace(compile(creature), settings.space);
   const t0 = performance.now();
   const run = await modifyAndTest(ev, space, { x, score: -Infinity }, {
-    rule: 'random-delta', changes: 1, deltaStart: 0.5, trials, objective: { members: members ?? 1, race: members !== null },
+    rule: 'random-delta', changes: 1, deltaStart: 0.5, trials, objective: { members: members ?? 1, race: members !== null, raceRule },
   }, seed, 0);
   return { run, seconds: (performance.now() - t0) / 1000 };
 }
@@ -69,8 +71,9 @@ const same = (a: SearchRun, b: SearchRun) => a.best.score === b.best.score && a.
 
 /**
  * Bounder, dt = 1e-4, `trials` random-delta trials from the best of 12 random gaits, for `starts`
- * seeds: the ensemble with racing against the single trial (steps and wall time, one worker), and
- * the ensemble with 1 and with 2 workers (wall time; histories must be bit-identical).
+ * seeds: the ensemble with racing against the single trial (steps and wall time, one worker; the
+ * default 'pooled' rule beside the first, 'paired', one), and the ensemble with 1 and with 2 workers
+ * (wall time; histories must be bit-identical).
  */
 export async function ensembleCost(trials = 100, starts = 2, members = DEFAULT_ENSEMBLE.members) {
   const out = [];
@@ -92,11 +95,15 @@ export async function ensembleCost(trials = 100, starts = 2, members = DEFAULT_E
     // Tasks run with one worker (no speculation) against two: the difference is discarded speculation.
     const used = pools[1].completed - before.one;
     const completed = pools[2].completed - before.completed;
+    const paired = await climb(pools[1], members, start, trials, seed, 'paired'); // the first rule, side by side
     for (const p of Object.values(pools)) await p.close();
     const raced = e1.run.history.filter((h) => h.raced).length;
     out.push({
       seed, trials, members,
       stepsRatioEnsembleToSingle: +(e1.run.steps / single.run.steps).toFixed(2),
+      stepsRatioPairedRuleToSingle: +(paired.run.steps / single.run.steps).toFixed(2),
+      pairedRule: { accepted: paired.run.history.filter((h) => h.accepted).length, best: +paired.run.best.score.toFixed(4),
+        meanMembersPerCandidate: +(paired.run.history.reduce((a, h) => a + (h.members ?? 1), 0) / trials).toFixed(2) },
       // The single objective also skips proposals that change nothing (their result is reused), so
       // this is the ratio against one full trial for every candidate, as before that shortcut.
       stepsRatioEnsembleToOneTrialPerCandidate: +(e1.run.steps / (trials * Math.round(4 / 1e-4))).toFixed(2),
@@ -109,7 +116,7 @@ export async function ensembleCost(trials = 100, starts = 2, members = DEFAULT_E
       twoWorkerUtilisation: +((pools[2].busySeconds - before.busy) / e2.seconds).toFixed(2),
       discardedSpeculationFraction: +(1 - used / completed).toFixed(3),
       speedupOnTwoFreeCoresEstimate: +(((pools[2].busySeconds - before.busy) / e2.seconds) * (used / completed)).toFixed(2),
-      raced, accepted: e1.run.history.filter((h) => h.accepted).length,
+      raced, droppedOnOneMember: e1.run.history.filter((h) => h.raced && h.members === 1).length, accepted: e1.run.history.filter((h) => h.accepted).length,
       meanMembersPerCandidate: +(e1.run.history.reduce((a, h) => a + (h.members ?? 1), 0) / trials).toFixed(2),
       singleBest: +single.run.best.score.toFixed(4), ensembleBest: +e1.run.best.score.toFixed(4),
     });

@@ -3,6 +3,7 @@
 // bit-identical numbers.
 import type { CreatureFile } from '../formats/types.ts';
 import { compile, controllerFromDegrees, createState, runTrial, type Model, type State, type TrialResult } from '../sim/index.ts';
+import type { RaceRule } from './race.ts';
 import { stream, uniform } from './rng.ts';
 import { decode, makeSpace, type Space, type SpaceSpec } from './space.ts';
 
@@ -28,9 +29,10 @@ export interface EnsembleSettings {
   seed: number; // member k's perturbation draws from stream(seed, 'start', k)
   dtDivisor: number; // odd members run at dt / dtDivisor; default 2.5
   race: boolean; // modify-and-test stops scoring a candidate once it cannot beat the incumbent; default true
+  raceRule?: RaceRule; // the bound racing uses (race.ts); default 'pooled'; absent (settings recorded before it): 'paired'
 }
 
-export const DEFAULT_ENSEMBLE: Omit<EnsembleSettings, 'seed'> = { members: 4, jointDeg: 0.5, rootVelocity: 0.01, dtDivisor: 2.5, race: true };
+export const DEFAULT_ENSEMBLE: Omit<EnsembleSettings, 'seed'> = { members: 4, jointDeg: 0.5, rootVelocity: 0.01, dtDivisor: 2.5, race: true, raceRule: 'pooled' };
 export const MAX_MEMBERS = 256;
 
 export interface TrialSettings {

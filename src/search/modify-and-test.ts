@@ -7,10 +7,12 @@
 //    the assumption that the earlier ones are rejected (most are); after an acceptance the
 //    speculative ones are discarded and proposed again from the new gait;
 //  - racing (race.ts): under the ensemble objective a candidate is scored in rounds of members and
-//    dropped as soon as it cannot beat the incumbent.
+//    dropped as soon as it cannot beat the incumbent. The 'pooled' rule's spread is pooled over
+//    decided trials in trial order and frozen into each incumbent when it is accepted, so every
+//    trial launched from an incumbent (speculative or not) uses the same spread.
 import { combineMembers, type EvalResult } from './evaluation.ts';
 import type { Evaluator } from './evaluator.ts';
-import { cannotBeat, RACE_BATCH, raceOrder } from './race.ts';
+import { addToSpread, cannotBeat, LEGACY_RACE_RULE, NO_SPREAD, pairedDifference, raceBatches, raceOrder, type RaceRule, type Spread } from './race.ts';
 import { stream } from './rng.ts';
 import type { Space } from './space.ts';
 import { log } from '../sim/fmath.ts';
@@ -44,6 +46,7 @@ export interface SearchRun {
 export interface ObjectiveShape {
   members: number; // 1: the single trial
   race: boolean;
+  raceRule?: RaceRule; // default LEGACY_RACE_RULE (what a setting recorded without one ran)
 }
 
 export interface ModifySettings extends StepSettings {
@@ -73,6 +76,7 @@ export function emptyRun(start: Scored): SearchRun {
 interface Incumbent extends Scored {
   members: number[] | null; // per-member scores, for racing
   result: EvalResult | null; // its evaluation in this run, when there was one
+  spread: Spread; // the pooled spread of paired differences as of its acceptance ('pooled' rule)
 }
 
 function sameBits(a: Float64Array, b: Float64Array): boolean {
@@ -86,6 +90,7 @@ interface Pending {
   u: number; // the accept draw
   T: number; // temperature
   result: Promise<EvalResult>;
+  diffs: Promise<number[] | null>; // paired differences read (read order); null: not raced or reused
   cancel: () => void;
 }
 
@@ -94,34 +99,40 @@ export async function modifyAndTest(ev: Evaluator, space: Space, start: Scored, 
   const shape = s.objective ?? { members: 1, race: false };
   const racing = shape.race && shape.members > 2;
   const order = racing ? raceOrder(shape.members) : [];
-  let current: Incumbent = { ...start, members: null, result: null };
+  const rule = shape.raceRule ?? LEGACY_RACE_RULE;
+  const batches = racing ? raceBatches(rule, shape.members) : [];
+  let current: Incumbent = { ...start, members: null, result: null, spread: NO_SPREAD };
+  let spread = NO_SPREAD; // pooled over decided trials, in trial order
   const out = emptyRun(start);
   if (racing) {
     // The incumbent's per-member scores, for the paired differences.
     const [r] = await ev.evaluate([start.x], { signal: s.signal });
     out.steps += r.steps;
-    current = { x: Float64Array.from(start.x), score: r.score, members: r.memberScores ?? null, result: r };
+    current = { x: Float64Array.from(start.x), score: r.score, members: r.memberScores ?? null, result: r, spread: NO_SPREAD };
     out.best = { x: Float64Array.from(start.x), score: r.score };
   }
   const lookahead = Math.max(1, Math.floor(s.lookahead ?? ev.workers));
 
-  const score = async (x: Float64Array, inc: Incumbent, margin: number, signal: AbortSignal, priority: number): Promise<EvalResult> => {
-    if (!racing || !inc.members) return (await ev.evaluate([x], { signal, priority }))[0];
+  type Scoring = { r: EvalResult; d: number[] | null };
+  const score = async (x: Float64Array, inc: Incumbent, margin: number, signal: AbortSignal, priority: number): Promise<Scoring> => {
+    if (!racing || !inc.members) return { r: (await ev.evaluate([x], { signal, priority }))[0], d: null };
     const seen: { member: number; r: EvalResult }[] = [];
-    for (let i = 0; i < order.length; i += RACE_BATCH) {
-      const batch = order.slice(i, i + RACE_BATCH);
+    const d: number[] = [];
+    for (let b = 0, i = 0; b < batches.length; i += batches[b++]) {
+      const batch = order.slice(i, i + batches[b]);
       const rs = await ev.evaluate(batch.map((member) => ({ x, member })), { signal, priority });
       for (let j = 0; j < batch.length; j++) {
         seen.push({ member: batch[j], r: rs[j] });
-        if (seen.length < order.length && cannotBeat(seen, inc.members, margin)) {
+        d.push(pairedDifference(rs[j], batch[j], inc.members));
+        if (cannotBeat(rule, d, shape.members, inc.spread, margin)) {
           const partial = combineMembers(seen.map((m) => m.r), shape.members);
           for (let l = j + 1; l < batch.length; l++) partial.steps += rs[l].steps; // run, not read
-          return partial;
+          return { r: partial, d };
         }
       }
     }
     seen.sort((a, b) => a.member - b.member); // the full mean, summed in member order like every backend
-    return combineMembers(seen.map((m) => m.r), shape.members);
+    return { r: combineMembers(seen.map((m) => m.r), shape.members), d };
   };
 
   const launch = (t: number, inc: Incumbent): Pending => {
@@ -138,11 +149,14 @@ export async function modifyAndTest(ev: Evaluator, space: Space, start: Scored, 
     // A proposal that changes nothing (a move clamped at a limit the parameter already sits on:
     // about 40 % of late proposals on Luxo) scores exactly what the incumbent scored — every
     // evaluation is deterministic — so its result is reused, not simulated again (0 steps).
-    const result = inc.result && sameBits(x, inc.x) ? Promise.resolve({ ...inc.result, steps: 0 })
+    const scoring: Promise<Scoring> = inc.result && sameBits(x, inc.x) ? Promise.resolve({ r: { ...inc.result, steps: 0 }, d: null })
       : score(x, inc, margin, controller.signal, t);
     // Marks a discarded speculation's cancellation as expected; the awaited one still throws.
-    result.then(() => s.signal?.removeEventListener('abort', stop), () => s.signal?.removeEventListener('abort', stop));
-    return { t, x, u, T, result, cancel: stop };
+    scoring.then(() => s.signal?.removeEventListener('abort', stop), () => s.signal?.removeEventListener('abort', stop));
+    const result = scoring.then((o) => o.r);
+    const diffs = scoring.then((o) => o.d, () => null);
+    result.catch(() => undefined); // a discarded speculation is never awaited
+    return { t, x, u, T, result, diffs, cancel: stop };
   };
 
   let pending: Pending[] = [];
@@ -151,10 +165,13 @@ export async function modifyAndTest(ev: Evaluator, space: Space, start: Scored, 
     while (next < s.trials && next < t + lookahead) pending.push(launch(next++, current));
     const p = pending.shift()!;
     const r = await p.result;
+    const d = await p.diffs;
+    if (d) spread = addToSpread(spread, d); // in trial order, decided trials only
     const ok = !r.raced && accept(r.score, current.score, p.T, p.u);
     if (ok) {
       const unchanged = sameBits(p.x, current.x) && r.score === current.score; // annealing takes an equal score
-      current = { x: p.x, score: r.score, members: r.memberScores ?? null, result: r };
+      // An unchanged acceptance keeps the trials already launched, so it keeps their spread too.
+      current = { x: p.x, score: r.score, members: r.memberScores ?? null, result: r, spread: unchanged ? current.spread : spread };
       if (!unchanged) {
         for (const q of pending) q.cancel(); // discarded speculation: proposed from the old gait
         pending = [];

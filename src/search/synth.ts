@@ -139,7 +139,7 @@ export async function synthesise(ev: Evaluator, creature: CreatureFile, s: Synth
 export function runStrategy(ev: Evaluator, space: ReturnType<typeof makeSpace>, start: { x: Float64Array; score: number }, s: SynthSettings,
   run: number, onTrial?: (t: number, rec: TrialRecord) => void, signal?: AbortSignal): Promise<SearchRun> {
   const step = { changes: s.changes, deltaStart: s.deltaStart };
-  const objective = { members: memberCount(s.trial), race: s.trial.ensemble?.race ?? false };
+  const objective = { members: memberCount(s.trial), race: s.trial.ensemble?.race ?? false, raceRule: s.trial.ensemble?.raceRule };
   const modify = { ...step, trials: s.trials, objective, lookahead: s.lookahead, signal };
   switch (s.strategy) {
     case 'cmaes':

@@ -67,12 +67,13 @@ const settings = (over: Partial<ModifySettings> = {}): ModifySettings =>
   ({ rule: 'random-delta', changes: 1, deltaStart: 0.5, trials: 14, objective: { members: 4, race: true }, ...over });
 
 describe('speculative, raced modify-and-test', () => {
-  it('is bit-identical in-thread and with 1 and 2 worker_threads, with and without annealing', async () => {
-    let raced = 0, accepted = 0;
+  it.each([['paired', 14], ['pooled', 30]] as const)('%s racing: bit-identical in-thread and with 1 and 2 worker_threads, with and without annealing', async (raceRule, trials) => {
+    let raced = 0, accepted = 0, one = 0;
     for (const over of [{}, { anneal: { t0: 0.002, schedule: 'linear' as const, tEnd: 0.00002 } }]) {
-      const s = settings(over);
+      const s = settings({ ...over, trials, objective: { members: 4, race: true, raceRule } });
       const inline = await modifyAndTest(createInlineEvaluator(job), space, { x: points[0], score: 0 }, s, 5, 0);
       raced += inline.history.filter((h) => h.raced).length;
+      one += inline.history.filter((h) => h.members === 1).length;
       accepted += inline.history.filter((h) => h.accepted).length;
       for (const workers of [1, 2]) {
         const pool = createNodePool(job, { workers });
@@ -88,6 +89,24 @@ describe('speculative, raced modify-and-test', () => {
     }
     expect(raced).toBeGreaterThan(0); // racing did drop candidates
     expect(accepted).toBeGreaterThan(0);
+    if (raceRule === 'pooled') expect(one).toBeGreaterThan(0); // … some on one member, with the pooled spread
+  }, 240_000);
+
+  it("'pooled' racing with any lookahead equals the sequential climb (the spread a trial reads is frozen at its incumbent's acceptance)", async () => {
+    const ev = createInlineEvaluator(job);
+    const s = (lookahead: number) => settings({ trials: 30, lookahead, objective: { members: 4, race: true, raceRule: 'pooled' } });
+    const ref = await modifyAndTest(ev, space, { x: points[0], score: 0 }, s(1), 5, 0);
+    expect(ref.history.some((h) => h.members === 1)).toBe(true);
+    const pool = createNodePool(job, { workers: 2 });
+    try {
+      for (const [e, lookahead] of [[ev, 5], [pool, 2], [pool, 6]] as const) {
+        const r = await modifyAndTest(e, space, { x: points[0], score: 0 }, s(lookahead), 5, 0);
+        expect(r.history).toEqual(ref.history);
+        expect(r.steps).toBe(ref.steps);
+      }
+    } finally {
+      await pool.close();
+    }
   }, 120_000);
 
   it('speculation never changes a result: any lookahead equals the sequential climb, accept draw included', async () => {
