@@ -7,6 +7,7 @@ import { addToSpread, cannotBeat, membersRun, MIN_POOLED_DF, raceBatches, NO_SPR
 import { stream } from '../../src/search/rng.ts';
 import { makeSpace } from '../../src/search/space.ts';
 import { accept, propose } from '../../src/search/step-rules.ts';
+import { modifyAndTest } from '../../src/search/modify-and-test.ts';
 import { compile } from '../../src/sim/index.ts';
 
 describe('racing rounds and bound', () => {
@@ -80,7 +81,8 @@ async function cases(file: string, duration: number, trials: number, seed: numbe
   const job: EvalJob = { creature, space: spec, trial: { duration, metric: 'distance', fallGuard: false, ensemble: { ...DEFAULT_ENSEMBLE, seed } } };
   const ev = createInlineEvaluator(job);
   const space = makeSpace(compile(creature), spec);
-  let x = (await generateAndTest(ev, space, 6, 1, seed)).modes[0].x;
+  const start = (await generateAndTest(ev, space, 6, 1, seed)).modes[0].x;
+  let x = start;
   let [cur] = await ev.evaluate([x]);
   const out: ScoredCandidate[] = [];
   for (let t = 0; t < trials; t++) {
@@ -91,12 +93,18 @@ async function cases(file: string, duration: number, trials: number, seed: numbe
     out.push({ c: r.memberScores!, i: cur.memberScores!, accepted: ok, unchanged: p.every((v, k) => Object.is(v, x[k])) });
     if (ok) { x = p; cur = r; }
   }
-  return out;
+  return Object.assign(out, { job, space, start, seed, trials });
 }
+const memo = new Map<string, ReturnType<typeof cases>>();
+const cached = (file: string, duration: number, trials: number, seed: number) => {
+  const key = `${file} ${duration} ${trials} ${seed}`;
+  if (!memo.has(key)) memo.set(key, cases(file, duration, trials, seed));
+  return memo.get(key)!;
+};
 
 describe('racing against full evaluation', () => {
   it.each(['paired', 'pooled'] as RaceRule[])('%s: on seeded climbs (Luxo and the bounder), it drops most rejected candidates and almost none that the full ensemble accepts', async (rule) => {
-    const climbs = [await cases('public/creatures/luxo.json', 0.6, 40, 2), await cases('public/creatures/bounder.json', 0.8, 40, 3)];
+    const climbs = [await cached('public/creatures/luxo.json', 0.6, 40, 2), await cached('public/creatures/bounder.json', 0.8, 40, 3)];
     let accepted = 0, rejected = 0, wronglyDropped = 0, droppedRejected = 0, read = 0;
     for (const climb of climbs) {
       const reads = replayRace(climb, rule);
@@ -112,4 +120,22 @@ describe('racing against full evaluation', () => {
     expect(wronglyDropped).toBeLessThanOrEqual(Math.ceil(0.05 * accepted));
     expect(droppedRejected).toBeGreaterThan(0.5 * rejected);
   }, 120_000);
+});
+
+describe('modify-and-test races by the rule replayRace states', () => {
+  it.each(['paired', 'pooled'] as RaceRule[])('%s: the raced climb reads, per trial, the members the replay of the full-evaluation climb says (until the first wrong drop)', async (rule) => {
+    for (const climb of [await cached('public/creatures/luxo.json', 0.6, 40, 2), await cached('public/creatures/bounder.json', 0.8, 40, 3)]) {
+      const reads = replayRace(climb, rule);
+      const run = await modifyAndTest(createInlineEvaluator(climb.job), climb.space, { x: climb.start, score: -Infinity },
+        { rule: 'random-delta', changes: 1, deltaStart: 0.5, trials: climb.trials, objective: { members: 4, race: true, raceRule: rule } }, climb.seed, 0);
+      let compared = 0;
+      for (let t = 0; t < climb.length; t++) {
+        const h = run.history[t];
+        expect(climb[t].unchanged ? 0 : h.raced ? h.members : 4).toBe(reads[t]);
+        compared++;
+        if (climb[t].accepted && reads[t] < 4) break; // a wrong drop: the climbs part here
+      }
+      expect(compared).toBeGreaterThan(10);
+    }
+  }, 240_000);
 });
