@@ -53,7 +53,7 @@ export interface ModifySettings extends StepSettings {
   trials: number;
   anneal?: AnnealSchedule; // simulated annealing when given
   objective?: ObjectiveShape; // default the single trial
-  lookahead?: number; // trials scored at once (speculation); default the evaluator's workers. Never changes a result.
+  lookahead?: number; // trials scored at once (speculation); default the evaluator's workers (+1 under 'pooled' racing). Never changes a result.
   signal?: AbortSignal;
 }
 
@@ -111,7 +111,10 @@ export async function modifyAndTest(ev: Evaluator, space: Space, start: Scored, 
     current = { x: Float64Array.from(start.x), score: r.score, members: r.memberScores ?? null, result: r, spread: NO_SPREAD };
     out.best = { x: Float64Array.from(start.x), score: r.score };
   }
-  const lookahead = Math.max(1, Math.floor(s.lookahead ?? ev.workers));
+  // 'pooled' racing reads a candidate's first members one at a time, so one more trial than there
+  // are workers keeps them busy while the trial being decided waits on its next member.
+  const deflt = racing && batches[0] === 1 && ev.workers > 1 ? ev.workers + 1 : ev.workers;
+  const lookahead = Math.max(1, Math.floor(s.lookahead ?? deflt));
 
   type Scoring = { r: EvalResult; d: number[] | null };
   const score = async (x: Float64Array, inc: Incumbent, margin: number, signal: AbortSignal, priority: number): Promise<Scoring> => {
