@@ -4,6 +4,7 @@ import { dtStudy } from './dt-study.ts';
 import { searchSpeed } from './search-speed.ts';
 import { ensembleCost, fig6Ensemble, gaitStandardErrors } from './ensemble.ts';
 import { exportSpeed } from './export-speed.ts';
+import { raceReplay } from './race-replay.ts';
 
 const which = process.argv[2] ?? 'all';
 const out: Record<string, unknown> = { node: process.version, date: new Date().toISOString() };
@@ -18,5 +19,6 @@ if (which === 'all' || which === 'ensemble' || which === 'ensemble-quick') {
     ...(quick ? {} : { fig6AtDt1e4: await fig6Ensemble(1) }),
   };
 }
+if (which === 'race-replay') out.raceReplay = await raceReplay(); // not in 'all': 6 full-evaluation climbs
 if (which === 'all' || which === 'export') out.exportSpeed = await exportSpeed();
 console.log(JSON.stringify(out, null, 2));
