@@ -5,6 +5,7 @@ import { searchSpeed } from './search-speed.ts';
 import { ensembleCost, fig6Ensemble, gaitStandardErrors } from './ensemble.ts';
 import { exportSpeed, loopPhase } from './export-speed.ts';
 import { shardSpeed } from './shard-speed.ts';
+import { raceReplay } from './race-replay.ts';
 
 const which = process.argv[2] ?? 'all';
 const out: Record<string, unknown> = { node: process.version, date: new Date().toISOString() };
@@ -19,6 +20,7 @@ if (which === 'all' || which === 'ensemble' || which === 'ensemble-quick') {
     ...(quick ? {} : { fig6AtDt1e4: await fig6Ensemble(1) }),
   };
 }
+if (which === 'race-replay') out.raceReplay = await raceReplay(); // not in 'all': 6 full-evaluation climbs
 // Only the standard-error table (docs/synthesis.md "Choosing M"), without the search benchmarks.
 if (which === 'ensemble-se') out.ensemble = { standardErrorOfShippedGaits: gaitStandardErrors() };
 if (which === 'all' || which === 'export') {
