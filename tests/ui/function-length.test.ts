@@ -7,10 +7,7 @@ import { read, rel, uiFiles } from './ui-source.ts';
 const FUNCTION_LINES = 80;
 
 /** Functions allowed to be longer, each with the reason. Keep this short. */
-const ALLOWED: Record<string, string> = {
-  // Build mode is being rewritten on its own branch (issue 10, item 1); its split belongs there.
-  'src/ui/build/build-panel.ts:initBuildPanel': 'owned by the Build-mode branch',
-};
+const ALLOWED: Record<string, string> = {};
 
 /** Every function-like node with a body longer than `max` lines, as "file:name" → lines. */
 export function longFunctions(file: string, text: string, max: number): Map<string, number> {
