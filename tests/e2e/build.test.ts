@@ -40,6 +40,25 @@ async function standStatus(page: Page): Promise<string> {
   return (await page.getByTestId('stand-test').getAttribute('data-status'))!;
 }
 
+/** The CSS boxes and pixel sizes of the live view's canvas and the build canvas over it. */
+const canvases = (page: Page) => page.evaluate(() => ['view', 'build-canvas'].map((id) => {
+  const c = document.querySelector<HTMLCanvasElement>(`[data-testid="${id}"]`)!, r = c.getBoundingClientRect();
+  return { x: r.x, y: r.y, width: r.width, height: r.height, px: [c.width, c.height] };
+}));
+/** The build canvas's link pixels (#3f6fb5), as CSS px from the canvas box's top centre. */
+const linkOnScreen = (page: Page) => page.evaluate(() => {
+  const c = document.querySelector<HTMLCanvasElement>('[data-testid="build-canvas"]')!, r = c.getBoundingClientRect();
+  const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+  let left = Infinity, right = -Infinity, top = Infinity, bottom = -Infinity;
+  for (let i = 0; i < d.length; i += 4) {
+    if (((d[i] << 16) | (d[i + 1] << 8) | d[i + 2]) !== 0x3f6fb5) continue;
+    const p = i / 4, x = p % c.width, y = (p - x) / c.width;
+    left = Math.min(left, x); right = Math.max(right, x); top = Math.min(top, y); bottom = Math.max(bottom, y);
+  }
+  const kx = r.width / c.width, ky = r.height / c.height;
+  return { left: (left - c.width / 2) * kx, right: (right - c.width / 2) * kx, top: top * ky, bottom: bottom * ky, boxHeight: r.height, page: [r.x + ((left + right) / 2) * kx, r.y + ((top + bottom) / 2) * ky] as [number, number] };
+});
+
 describe('Build mode', () => {
   it('draws a three-link toy with the mouse, stands it, winds it up, exports, autosaves and shares it', async () => {
     const app = await openApp(env.browser(), env.url());
@@ -161,6 +180,45 @@ describe('Build mode', () => {
       await page.waitForFunction(() => window.windupApp!.doc().creature.name.toLowerCase() === 'trotter');
       expect(['stands', 'falls']).toContain(await standStatus(page));
       await page.screenshot({ path: `${SCREENSHOTS}build-trotter.png` });
+      expect(app.problems).toEqual([]);
+    } finally {
+      await app.close();
+    }
+  }, 120_000);
+  it('keeps the build canvas over the live view when the window is resized, the toy in its place', async () => {
+    const app = await openApp(env.browser(), env.url());
+    const { page } = app;
+    try {
+      await page.getByTestId('build').click();
+      await page.getByTestId('build-new').click();
+      await drag(page, [0.05, 0], [0.11, 0]);
+      await page.waitForFunction(() => window.windupApp!.doc().creature.name === 'my toy');
+      const [view0, build0] = await canvases(page);
+      expect(build0).toEqual(view0);
+      const link0 = await linkOnScreen(page);
+      expect(link0.right - link0.left).toBeGreaterThan(50); // the 6-cm root is drawn
+      for (const height of [1000, 640]) {
+        await page.setViewportSize({ width: 1280, height });
+        // The live view's canvas takes its box's height (a ResizeObserver); the build canvas follows.
+        await page.waitForFunction((h0) => {
+          const [v, b] = ['view', 'build-canvas'].map((id) => document.querySelector<HTMLCanvasElement>(`[data-testid="${id}"]`)!);
+          return v.height !== h0 && b.height === v.height && b.width === v.width;
+        }, view0.px[1], { timeout: WAIT });
+        const [view, build] = await canvases(page);
+        console.log(`window 1280×${height}: live view ${view.width}×${view.height} px at (${view.x}, ${view.y}), canvas ${view.px.join('×')}; build canvas ${build.width}×${build.height} at (${build.x}, ${build.y}), canvas ${build.px.join('×')}`);
+        expect(build).toEqual(view);
+        expect(view.height).not.toBeCloseTo(view0.height, 0);
+        // The camera scales with the height, as the live view's: the toy keeps its place and its
+        // size relative to the view (to a pixel or two of rounding).
+        const link = await linkOnScreen(page), k = link.boxHeight / link0.boxHeight;
+        for (const side of ['left', 'right', 'top', 'bottom'] as const) expect(Math.abs(link[side] - link0[side] * k)).toBeLessThan(2.5);
+        // Pointer and drawing agree: a click on the link's middle selects it (its form appears).
+        await page.mouse.click(...link.page);
+        await page.getByTestId('build-field-mass').waitFor({ timeout: WAIT });
+        await page.mouse.click(build.x + 5, build.y + 5); // empty sky: nothing selected
+        await page.getByTestId('build-field-mass').waitFor({ state: 'detached', timeout: WAIT });
+      }
+      await page.screenshot({ path: `${SCREENSHOTS}build-resized.png` });
       expect(app.problems).toEqual([]);
     } finally {
       await app.close();

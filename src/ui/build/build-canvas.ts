@@ -60,6 +60,27 @@ export class BuildCanvas {
     });
     this.camera = this.blankCamera();
     this.bind();
+    this.follow(under);
+  }
+
+  /**
+   * The live view's canvas takes the height of its box when the window is resized (view/live-view.ts),
+   * keeping its camera by scaling it with the height; this one, over it, takes the same pixel size
+   * (its CSS box is the same) and scales its camera the same way, so that the toy keeps its place and
+   * its size relative to the view. A blank page keeps its own view (2000 px/m, the ground 78 % down).
+   * Watched by the canvas attributes, so that it does not matter which observer runs first.
+   */
+  private follow(under: HTMLCanvasElement): void {
+    new MutationObserver(() => {
+      const { width, height } = under;
+      if (width === this.el.width && height === this.el.height) return;
+      const k = height / this.el.height;
+      this.el.width = width;
+      this.el.height = height;
+      if (this.creature) this.camera = { scale: this.camera.scale * k, centreX: this.camera.centreX, groundY: this.camera.groundY * k };
+      else this.camera = this.blankCamera();
+      this.render();
+    }).observe(under, { attributes: true, attributeFilter: ['width', 'height'] });
   }
 
   /** A blank page's view: 2000 px/m, x = 0 m a little left of the middle, the ground 78 % down. */
