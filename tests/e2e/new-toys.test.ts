@@ -4,7 +4,7 @@
 // docs/screenshots/app-<toy>.png with WINDUP_SCREENSHOTS=1.
 import { stat } from 'node:fs/promises';
 import { describe, expect, it } from 'vitest';
-import { distance, openApp, SCREENSHOTS, stats, untilSimTime } from './helpers.ts';
+import { allErrors, distance, openApp, SCREENSHOTS, stats, untilSimTime } from './helpers.ts';
 import { useServedApp } from './served-app.ts';
 
 const env = useServedApp();
@@ -20,7 +20,7 @@ describe('the new toys in the app', () => {
       for (const toy of TOYS) {
         await page.getByTestId('creature-select').selectOption({ label: toy });
         await page.waitForFunction((t) => window.windupApp!.doc().creature.name.toLowerCase() === t, toy);
-        expect(await page.getByTestId('errors').textContent()).toBe('');
+        expect(await allErrors(page)).toBe(''); // none at the top nor beside the Creature menu
         const s = await stats(page);
         expect(s.link + s.fragile, toy).toBeGreaterThan(100);
         const box = s.box!;

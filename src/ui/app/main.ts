@@ -110,6 +110,11 @@ async function main(): Promise<void> {
     select.value = i >= 0 ? String(i) : 'custom';
   };
   showCreatureName(first.doc);
+  // A menu's error is shown right after the menu, in its label (style.css lays it over the page under
+  // the menu, so the header keeps its height), not in the box at the top. A click on its text is no
+  // click on the label (that would open the menu).
+  const menuBox = (menu: HTMLSelectElement) => menu;
+  for (const menu of [select, gaitSelect]) menu.closest('label')?.addEventListener('click', (e) => { if ((e.target as Element).closest('.error-near')) e.preventDefault(); });
   const gaitMenu = new GaitMenu(gaitSelect, entries);
   void gaitMenu.setCreature(first.doc);
   gaitSelect.addEventListener('change', async () => {
@@ -121,7 +126,7 @@ async function main(): Promise<void> {
       editor.select(0);
       store.edit(`load gait ${file}`, (d) => (d.gait = structuredClone(gait)));
     } catch (e) {
-      errors.show('gait', e instanceof Error ? e.message : String(e));
+      errors.show('gait', e instanceof Error ? e.message : String(e), menuBox(gaitSelect));
       gaitMenu.show(store.doc);
     }
   });
@@ -151,7 +156,7 @@ async function main(): Promise<void> {
     shownCreature = doc.creature;
     show(doc, refit);
     showCreatureName(doc);
-    if (refit) void gaitMenu.setCreature(doc);
+    if (refit) { errors.clear('gait'); void gaitMenu.setCreature(doc); } // another creature's menu: its error is gone
     else gaitMenu.show(doc, change === 'edit' && /^(optimised gait|random gait|import )/.test(label)); // not "modified": another gait
   });
   select.addEventListener('change', async () => {
@@ -162,7 +167,8 @@ async function main(): Promise<void> {
       editor.select(0);
       store.replace(doc, `load ${doc.creature.name}`);
     } catch (e) {
-      errors.show('creature', e instanceof Error ? e.message : String(e));
+      errors.show('creature', e instanceof Error ? e.message : String(e), menuBox(select));
+      showCreatureName(store.doc); // the menu shows the creature still loaded
     }
   });
   bindPlayback(store);
