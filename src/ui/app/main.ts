@@ -93,6 +93,39 @@ function bindPlayback(store: Store): void {
   });
 }
 
+/** The header's Creature and Gait menus: each loads a shipped file; its error is shown beside it. */
+function bindMenus(store: Store, entries: Entry[], editor: PoseEditor, gaitMenu: GaitMenu, showCreatureName: (doc: Doc) => void): void {
+  // A menu's error is shown right after the menu, in its label (style.css hangs it over the page under
+  // the menu, so the header keeps its height), not in the box at the top. A click on its text is no
+  // click on the label (that would open the menu).
+  for (const menu of [select, gaitSelect]) menu.closest('label')?.addEventListener('click', (e) => { if ((e.target as Element).closest('.error-near')) e.preventDefault(); });
+  gaitSelect.addEventListener('change', async () => {
+    const file = gaitSelect.value;
+    if (!file.endsWith('.json')) { gaitMenu.show(store.doc); return; }
+    try {
+      const gait = await loadShippedGait(file, store.doc.creature);
+      errors.clear('gait');
+      editor.select(0);
+      store.edit(`load gait ${file}`, (d) => (d.gait = structuredClone(gait)));
+    } catch (e) {
+      errors.show('gait', e instanceof Error ? e.message : String(e), gaitSelect);
+      gaitMenu.show(store.doc);
+    }
+  });
+  select.addEventListener('change', async () => {
+    try {
+      const doc = await loadEntry(entries[Number(select.value)]);
+      errors.clear('creature');
+      setPlaying(false);
+      editor.select(0);
+      store.replace(doc, `load ${doc.creature.name}`);
+    } catch (e) {
+      errors.show('creature', e instanceof Error ? e.message : String(e), select);
+      showCreatureName(store.doc); // the menu shows the creature still loaded
+    }
+  });
+}
+
 async function main(): Promise<void> {
   const entries: Entry[] = await loadManifest();
   for (const [i, entry] of entries.entries()) select.append(new Option(entryLabel(entry), String(i)));
@@ -110,27 +143,8 @@ async function main(): Promise<void> {
     select.value = i >= 0 ? String(i) : 'custom';
   };
   showCreatureName(first.doc);
-  // A menu's error is shown right after the menu, in its label (style.css lays it over the page under
-  // the menu, so the header keeps its height), not in the box at the top. A click on its text is no
-  // click on the label (that would open the menu).
-  const menuBox = (menu: HTMLSelectElement) => menu;
-  for (const menu of [select, gaitSelect]) menu.closest('label')?.addEventListener('click', (e) => { if ((e.target as Element).closest('.error-near')) e.preventDefault(); });
   const gaitMenu = new GaitMenu(gaitSelect, entries);
   void gaitMenu.setCreature(first.doc);
-  gaitSelect.addEventListener('change', async () => {
-    const file = gaitSelect.value;
-    if (!file.endsWith('.json')) { gaitMenu.show(store.doc); return; }
-    try {
-      const gait = await loadShippedGait(file, store.doc.creature);
-      errors.clear('gait');
-      editor.select(0);
-      store.edit(`load gait ${file}`, (d) => (d.gait = structuredClone(gait)));
-    } catch (e) {
-      errors.show('gait', e instanceof Error ? e.message : String(e), menuBox(gaitSelect));
-      gaitMenu.show(store.doc);
-    }
-  });
-
   const scorer = makeScorer((r) => {
     scoreOut.value = r === null ? '…' : r.failed ? 'failed' : r.distance.toFixed(3);
     scoreOut.title = r?.reason ?? 'Distance of a full 4-s trial of the current gait';
@@ -159,18 +173,7 @@ async function main(): Promise<void> {
     if (refit) { errors.clear('gait'); void gaitMenu.setCreature(doc); } // another creature's menu: its error is gone
     else gaitMenu.show(doc, change === 'edit' && /^(optimised gait|random gait|import )/.test(label)); // not "modified": another gait
   });
-  select.addEventListener('change', async () => {
-    try {
-      const doc = await loadEntry(entries[Number(select.value)]);
-      errors.clear('creature');
-      setPlaying(false);
-      editor.select(0);
-      store.replace(doc, `load ${doc.creature.name}`);
-    } catch (e) {
-      errors.show('creature', e instanceof Error ? e.message : String(e), menuBox(select));
-      showCreatureName(store.doc); // the menu shows the creature still loaded
-    }
-  });
+  bindMenus(store, entries, editor, gaitMenu, showCreatureName);
   bindPlayback(store);
   const showTab = bindTabs(document.querySelector('.tabs')!);
   if (first.ui) applyUi(first.ui, showTab);
