@@ -9,18 +9,10 @@ import type { CreatureFile, Vec2 } from '../../src/formats/types.ts';
 import { linkPoses, toWorld } from '../../src/ui/build/designer.ts';
 import { openApp, SCREENSHOTS } from './helpers.ts';
 import { useServedApp } from './served-app.ts';
+import { toPage } from './build-camera.ts';
 
 const env = useServedApp();
-// The blank page's camera: 2000 px/m, x = 0.19 m at the middle of the 960-px wide canvas, the ground
-// 78 % down (its height follows the live view's, which follows the window).
-const SCALE = 2000, CENTRE_X = 0.19, GROUND = 0.78, WIDTH = 960;
 
-async function toPage(page: Page, [x, y]: Vec2): Promise<Vec2> {
-  const box = (await page.getByTestId('build-canvas').boundingBox())!;
-  const groundY = GROUND * await page.getByTestId('build-canvas').evaluate((c) => (c as HTMLCanvasElement).height);
-  const k = box.width / WIDTH;
-  return [box.x + (WIDTH / 2 + (x - CENTRE_X) * SCALE) * k, box.y + (groundY - y * SCALE) * k];
-}
 async function drag(page: Page, from: Vec2, to: Vec2): Promise<void> {
   const a = await toPage(page, from), b = await toPage(page, to);
   await page.mouse.move(...a);

@@ -10,21 +10,12 @@ import type { CreatureFile, Vec2 } from '../../src/formats/types.ts';
 import { linkPoses } from '../../src/ui/build/designer.ts';
 import { openApp, SCREENSHOTS, WAIT } from './helpers.ts';
 import { useServedApp } from './served-app.ts';
+import { toPage } from './build-camera.ts';
 
 const env = useServedApp();
 
-// The blank page's camera (build-canvas.ts): 2000 px per metre, the ground 78 % down the 960-px wide
-// canvas (its height follows the live view's, which follows the window), world x = 0.19 m at its
-// centre. The view stays there while the toy is drawn.
-const SCALE = 2000, CENTRE_X = 0.19, GROUND = 0.78, WIDTH = 960;
 const DEG = Math.PI / 180;
 
-async function toPage(page: Page, [x, y]: Vec2): Promise<Vec2> {
-  const box = (await page.getByTestId('build-canvas').boundingBox())!;
-  const groundY = GROUND * await page.getByTestId('build-canvas').evaluate((c) => (c as HTMLCanvasElement).height);
-  const k = box.width / WIDTH;
-  return [box.x + (WIDTH / 2 + (x - CENTRE_X) * SCALE) * k, box.y + (groundY - y * SCALE) * k];
-}
 async function drag(page: Page, from: Vec2, to: Vec2): Promise<void> {
   const a = await toPage(page, from), b = await toPage(page, to);
   await page.mouse.move(...a);

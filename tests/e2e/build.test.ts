@@ -8,20 +8,14 @@ import { describe, expect, it } from 'vitest';
 import { readFile } from 'node:fs/promises';
 import { openApp, SCREENSHOTS, WAIT } from './helpers.ts';
 import { useServedApp } from './served-app.ts';
+import { buildCamera, toPage } from './build-camera.ts';
 
 const env = useServedApp();
 
-// The blank page's camera (build-canvas.ts): 2000 px per metre, the ground 78 % down the 960-px
-// wide canvas (its height follows the live view's, which follows the window), world x = 0.19 m at its centre.
-const SCALE = 2000, CENTRE_X = 0.19, GROUND = 0.78, WIDTH = 960;
+// The blank page's camera (build-canvas.ts): 2000 px/m, x = 0.19 m at the centre of the 960-px wide canvas,
+// the ground 78 % down; toPage reads the camera the canvas shows.
+const SCALE = 2000, CENTRE_X = 0.19, GROUND = 0.78;
 
-async function toPage(page: Page, [x, y]: [number, number]): Promise<[number, number]> {
-  const canvas = page.getByTestId('build-canvas');
-  const box = (await canvas.boundingBox())!;
-  const groundY = GROUND * await canvas.evaluate((c) => (c as HTMLCanvasElement).height);
-  const k = box.width / WIDTH;
-  return [box.x + (WIDTH / 2 + (x - CENTRE_X) * SCALE) * k, box.y + (groundY - y * SCALE) * k];
-}
 async function drag(page: Page, from: [number, number], to: [number, number]): Promise<void> {
   const a = await toPage(page, from), b = await toPage(page, to);
   await page.mouse.move(...a);
@@ -67,6 +61,8 @@ describe('Build mode', () => {
       await page.getByTestId('build').click();
       await page.getByTestId('build-new').click();
       expect(await page.getByTestId('build-canvas').isVisible()).toBe(true);
+      const cam = await buildCamera(page); // the blank page's view
+      expect([cam.scale, cam.centreX, cam.groundY / cam.height]).toEqual([SCALE, expect.closeTo(CENTRE_X, 12), expect.closeTo(GROUND, 12)]);
       const before = await steps(page);
 
       // The root: 6 cm along the ground.
@@ -185,7 +181,7 @@ describe('Build mode', () => {
       await app.close();
     }
   }, 120_000);
-  it('keeps the build canvas over the live view when the window is resized, the toy in its place', async () => {
+  it('keeps the build canvas over the live view when the window is resized, the toy where it was drawn', async () => {
     const app = await openApp(env.browser(), env.url());
     const { page } = app;
     try {
@@ -195,23 +191,30 @@ describe('Build mode', () => {
       await page.waitForFunction(() => window.windupApp!.doc().creature.name === 'my toy');
       const [view0, build0] = await canvases(page);
       expect(build0).toEqual(view0);
-      const link0 = await linkOnScreen(page);
+      const link0 = await linkOnScreen(page), cam0 = await buildCamera(page);
       expect(link0.right - link0.left).toBeGreaterThan(50); // the 6-cm root is drawn
+      let shownHeight = view0.px[1];
       for (const height of [1000, 640]) {
         await page.setViewportSize({ width: 1280, height });
         // The live view's canvas takes its box's height (a ResizeObserver); the build canvas follows.
         await page.waitForFunction((h0) => {
           const [v, b] = ['view', 'build-canvas'].map((id) => document.querySelector<HTMLCanvasElement>(`[data-testid="${id}"]`)!);
           return v.height !== h0 && b.height === v.height && b.width === v.width;
-        }, view0.px[1], { timeout: WAIT });
+        }, shownHeight, { timeout: WAIT });
         const [view, build] = await canvases(page);
+        shownHeight = view.px[1];
         console.log(`window 1280×${height}: live view ${view.width}×${view.height} px at (${view.x}, ${view.y}), canvas ${view.px.join('×')}; build canvas ${build.width}×${build.height} at (${build.x}, ${build.y}), canvas ${build.px.join('×')}`);
         expect(build).toEqual(view);
         expect(view.height).not.toBeCloseTo(view0.height, 0);
-        // The camera scales with the height, as the live view's: the toy keeps its place and its
-        // size relative to the view (to a pixel or two of rounding).
-        const link = await linkOnScreen(page), k = link.boxHeight / link0.boxHeight;
-        for (const side of ['left', 'right', 'top', 'bottom'] as const) expect(Math.abs(link[side] - link0[side] * k)).toBeLessThan(2.5);
+        // The camera keeps its scale and the ground's row (the toy stays under the pointer), unless
+        // the ground would sink into the view's bottom tenth: then it rides up to 90 % of the height.
+        const cam = await buildCamera(page), link = await linkOnScreen(page);
+        const ground = Math.min(cam0.groundY, 0.9 * cam.height), ky = link.boxHeight / cam.height;
+        expect([cam.scale, cam.centreX, cam.groundY]).toEqual([cam0.scale, cam0.centreX, ground]);
+        const shift = (ground - cam0.groundY) * ky; // CSS px
+        console.log(`  the toy: ${shift === 0 ? 'in place' : `${(-shift).toFixed(1)} px up`}; its edges off by ${Math.max(...(['left', 'right'] as const).map((e) => Math.abs(link[e] - link0[e])), ...(['top', 'bottom'] as const).map((e) => Math.abs(link[e] - link0[e] - shift))).toFixed(2)} px`);
+        for (const side of ['left', 'right'] as const) expect(Math.abs(link[side] - link0[side])).toBeLessThan(1.5);
+        for (const side of ['top', 'bottom'] as const) expect(Math.abs(link[side] - link0[side] - shift)).toBeLessThan(1.5);
         // Pointer and drawing agree: a click on the link's middle selects it (its form appears).
         await page.mouse.click(...link.page);
         await page.getByTestId('build-field-mass').waitFor({ timeout: WAIT });

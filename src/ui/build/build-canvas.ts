@@ -31,6 +31,7 @@ const HIT_PX = 10; // px: a press this close to a link, joint or handle takes it
 const CLICK_PX = 5; // px: a press that moves less is a click
 const BLANK_SCALE = 2000; // px/m of a blank page: 48 cm across a 960-px canvas
 const RANGE_STEP = 5; // degrees: range handles snap to this unless Alt is held
+const GROUND_LOWEST = 0.9; // of the canvas height: a resize never leaves the ground lower than this
 
 type Press = { kind: 'root' | 'child' | 'end' | 'start' | 'contact' | 'select' | 'range'; end?: 'minDeg' | 'maxDeg'; link?: string; joint?: string; index?: number; at: Vec2; px: Vec2; now: Vec2; alt: boolean; moved: boolean };
 
@@ -64,20 +65,20 @@ export class BuildCanvas {
   }
 
   /**
-   * The live view's canvas takes the height of its box when the window is resized (view/live-view.ts),
-   * keeping its camera by scaling it with the height; this one, over it, takes the same pixel size
-   * (its CSS box is the same) and scales its camera the same way, so that the toy keeps its place and
-   * its size relative to the view. A blank page keeps its own view (2000 px/m, the ground 78 % down).
-   * Watched by the canvas attributes, so that it does not matter which observer runs first.
+   * The live view's canvas takes the height of its box when the window is resized or the pose editor
+   * under it grows (view/live-view.ts); this one, over it, takes the same pixel size (its CSS box is
+   * the same). Its camera keeps its scale and the ground's row, so a drawn toy stays where it is under
+   * the pointer while links are drawn (each joint adds a row to the pose editor), unless the ground
+   * would sink into the bottom tenth of the view: then the toy moves up to keep it there. A blank page
+   * keeps its own view. Watched by the canvas attributes: it does not matter which observer runs first.
    */
   private follow(under: HTMLCanvasElement): void {
     new MutationObserver(() => {
       const { width, height } = under;
       if (width === this.el.width && height === this.el.height) return;
-      const k = height / this.el.height;
       this.el.width = width;
       this.el.height = height;
-      if (this.creature) this.camera = { scale: this.camera.scale * k, centreX: this.camera.centreX, groundY: this.camera.groundY * k };
+      if (this.creature) this.camera = { ...this.camera, groundY: Math.min(this.camera.groundY, height * GROUND_LOWEST) };
       else this.camera = this.blankCamera();
       this.render();
     }).observe(under, { attributes: true, attributeFilter: ['width', 'height'] });
@@ -278,6 +279,8 @@ export class BuildCanvas {
 
   render(): void {
     const ctx = this.ctx, { width, height } = this.el;
+    // The camera, for the browser tests (canvas px per metre, world x at the centre, the ground's row).
+    Object.assign(this.el.dataset, { scale: String(this.camera.scale), centreX: String(this.camera.centreX), groundY: String(this.camera.groundY) });
     if (this.creature) {
       const m = compile(this.creature), s = createState(m);
       updateKinematics(m, s);
