@@ -9,15 +9,10 @@ import type { CreatureFile, Vec2 } from '../../src/formats/types.ts';
 import { linkPoses, toWorld } from '../../src/ui/build/designer.ts';
 import { openApp, SCREENSHOTS } from './helpers.ts';
 import { useServedApp } from './served-app.ts';
+import { toPage } from './build-camera.ts';
 
 const env = useServedApp();
-const SCALE = 2000, CENTRE_X = 0.19, GROUND_Y = 312, WIDTH = 960; // the blank page's camera
 
-async function toPage(page: Page, [x, y]: Vec2): Promise<Vec2> {
-  const box = (await page.getByTestId('build-canvas').boundingBox())!;
-  const k = box.width / WIDTH;
-  return [box.x + (WIDTH / 2 + (x - CENTRE_X) * SCALE) * k, box.y + (GROUND_Y - y * SCALE) * k];
-}
 async function drag(page: Page, from: Vec2, to: Vec2): Promise<void> {
   const a = await toPage(page, from), b = await toPage(page, to);
   await page.mouse.move(...a);
