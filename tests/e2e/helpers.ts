@@ -216,13 +216,16 @@ export async function readMainThread(page: Page, during: string): Promise<MainTh
  * The page stays smooth. Timing targets are measured, not unit-tested, on a shared 2-core machine
  * (one stray 53 ms frame was seen in CI while two workers used both cores), so these are
  * regression bounds: the app's own work per frame under 50 ms for 95 % of frames and under 150 ms
- * for every one, and no frame gap over 250 ms.
+ * for every one, and no freeze: no frame gap over 1.5 s. The gap between frames is the OS's
+ * scheduling as much as ours: with the machine's load average at 10–25, gaps of 317–867 ms were
+ * seen while the app's own frame work stayed under 40 ms, so a tighter gap bound failed on load,
+ * not on the app. The frame-rate figures themselves are bench/browser-search.ts's (docs/benchmarks.md).
  */
 export function expectSmooth(perf: MainThread, expect: (v: number) => { toBeLessThan(n: number): void; toBeGreaterThan(n: number): void }): void {
   expect(perf.raf95).toBeLessThan(50);
   expect(perf.raf).toBeLessThan(150);
   expect(perf.frames).toBeGreaterThan(10);
-  expect(perf.maxGap).toBeLessThan(250);
+  expect(perf.maxGap).toBeLessThan(1500);
 }
 
 /** Every error message shown: the box at the top and those beside the control that caused them. */
