@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # A real one-node Slurm on localhost (issue 12): install slurm-wlm and munge from Debian if needed,
 # start munged, slurmctld and slurmd on private paths and ports, submit a 4-shard array of a small
-# Fig. 6 and of a small sweep with sbatch (deploy/slurm/windup-array.sbatch, as a user would), wait
-# (bounded), merge, and compare byte for byte with the single-process runs. The daemons started
+# Fig. 6 and of a small sweep with sbatch (deploy/slurm/windup-array.sbatch, as a user would), the
+# shards and the merge running the bundled CLI (built here, node alone), wait (bounded), merge, and
+# compare byte for byte with single-process runs of the TypeScript sources under tsx. The daemons started
 # here are stopped by their pids on exit. When the scheduler cannot start on this machine the script
 # says so in one line and exits 0, or 1 with WINDUP_STRICT_SLURM=1. A wrong merge always fails.
 set -euo pipefail
@@ -85,6 +86,11 @@ done
 echo "slurm-ci: one-node Slurm $(sinfo -V | cut -d' ' -f2) up on $HOST (munged, slurmctld, slurmd: pids ${PIDS[*]})"
 
 WINDUP=("$ROOT/node_modules/.bin/tsx" "$ROOT/src/cli/windup.ts")
+# The shards (through the sbatch script's WINDUP_CLI, exported to the tasks) and the merges run the
+# bundle: a fresh one, so no stale dist-cli/ is tested.
+"$ROOT/node_modules/.bin/tsx" "$ROOT/src/cli/bundle.ts" "$S/dist" >/dev/null
+export WINDUP_CLI="$S/dist/windup.mjs"
+BUNDLE=(node "$WINDUP_CLI")
 FIG6=(experiment fig6 --runs 4 --trials 3 --extras off --dt 0.0004 --workers 1)
 SWEEP=(sweep --creature public/creatures/luxo.json --gait public/gaits/luxo-hop.json --param joints.A2.actuator.kp --from 0.02 --to 0.2
   --steps 8 --duration 1 --workers 1)
@@ -99,9 +105,9 @@ while [ -n "$(squeue -h -j "$j1,$j2" 2>/dev/null)" ]; do
   sleep 1; t=$((t + 1))
 done
 for job in fig6 sweep; do
-  missing=$("${WINDUP[@]}" merge "$S/out/$job-shards" --list-missing)
+  missing=$("${BUNDLE[@]}" merge "$S/out/$job-shards" --list-missing)
   if [ -n "$missing" ]; then echo "slurm-ci: $job shards missing: $missing"; cat "$S"/log/"$job"-*.out; exit 1; fi
-  "${WINDUP[@]}" merge "$S/out/$job-shards" --out "$S/out/$job-merged" >"$S/out/$job-merged.json"
+  "${BUNDLE[@]}" merge "$S/out/$job-shards" --out "$S/out/$job-merged" >"$S/out/$job-merged.json"
 done
 # Byte for byte; fig6.json and the experiment's summary differ only in their wall time (and the workers that ran it).
 cmp "$S/out/fig6-one/fig6.csv" "$S/out/fig6-merged/fig6.csv"
@@ -112,4 +118,4 @@ cmp <(node -e "$strip" <"$S/out/fig6-one.json") <(node -e "$strip" <"$S/out/fig6
 cmp "$S/out/sweep-one/sweep.csv" "$S/out/sweep-merged/sweep.csv"
 cmp "$S/out/sweep-one/sweep.svg" "$S/out/sweep-merged/sweep.svg"
 cmp <(node -e "$strip" <"$S/out/sweep-one.json") <(node -e "$strip" <"$S/out/sweep-merged.json")
-echo "slurm-ci: 4-shard sbatch arrays of fig6 and sweep merged byte-identical to the single-process runs (jobs $j1, $j2, ${t}s waited)"
+echo "slurm-ci: 4-shard sbatch arrays of fig6 and sweep (bundled CLI) merged byte-identical to the single-process tsx runs (jobs $j1, $j2, ${t}s waited)"
