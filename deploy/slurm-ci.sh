@@ -86,8 +86,8 @@ done
 echo "slurm-ci: one-node Slurm $(sinfo -V | cut -d' ' -f2) up on $HOST (munged, slurmctld, slurmd: pids ${PIDS[*]})"
 
 WINDUP=("$ROOT/node_modules/.bin/tsx" "$ROOT/src/cli/windup.ts")
-# The shards (through the sbatch script's WINDUP_CLI, exported to the tasks) and the merges run the
-# bundle: a fresh one, so no stale dist-cli/ is tested.
+# The shards (through the sbatch script's WINDUP_CLI, passed to the tasks by --export) and the
+# merges run the bundle: a fresh one, so no stale dist-cli/ is tested.
 "$ROOT/node_modules/.bin/tsx" "$ROOT/src/cli/bundle.ts" "$S/dist" >/dev/null
 export WINDUP_CLI="$S/dist/windup.mjs"
 BUNDLE=(node "$WINDUP_CLI")
@@ -95,8 +95,8 @@ FIG6=(experiment fig6 --runs 4 --trials 3 --extras off --dt 0.0004 --workers 1)
 SWEEP=(sweep --creature public/creatures/luxo.json --gait public/gaits/luxo-hop.json --param joints.A2.actuator.kp --from 0.02 --to 0.2
   --steps 8 --duration 1 --workers 1)
 # Both arrays at once (the node runs two tasks at a time); the single-process runs meanwhile.
-j1=$(sbatch --parsable --array=0-3 -o "$S/log/fig6-%a.out" deploy/slurm/windup-array.sbatch "${FIG6[@]}" --out "$S/out/fig6-shards")
-j2=$(sbatch --parsable --array=0-3 -o "$S/log/sweep-%a.out" deploy/slurm/windup-array.sbatch "${SWEEP[@]}" --out "$S/out/sweep-shards")
+j1=$(sbatch --parsable --array=0-3 --export=ALL,WINDUP_CLI="$WINDUP_CLI" -o "$S/log/fig6-%a.out" deploy/slurm/windup-array.sbatch "${FIG6[@]}" --out "$S/out/fig6-shards")
+j2=$(sbatch --parsable --array=0-3 --export=ALL,WINDUP_CLI="$WINDUP_CLI" -o "$S/log/sweep-%a.out" deploy/slurm/windup-array.sbatch "${SWEEP[@]}" --out "$S/out/sweep-shards")
 "${WINDUP[@]}" "${FIG6[@]}" --out "$S/out/fig6-one" >"$S/out/fig6-one.json" 2>/dev/null
 "${WINDUP[@]}" "${SWEEP[@]}" --out "$S/out/sweep-one" >"$S/out/sweep-one.json" 2>/dev/null
 t=0
