@@ -142,6 +142,12 @@ describe('Export panel: the drawn formats (issue 11, "Done means")', () => {
       await id(page, 'export-format').selectOption('gif');
       await id(page, 'export-download').click();
       await expect.poll(() => id(page, 'export-status').textContent()).toBe('width: must be a whole number of pixels in [16, 4096] (got 10)');
+      // An empty field and an fps of 0 are refused saying what is wanted (found walking the app:
+      // "got NaN", and "[0, 1000]" for an fps that refuses 0).
+      await id(page, 'export-width').fill('');
+      await id(page, 'export-download').click();
+      await expect.poll(() => id(page, 'export-status').textContent()).toBe('width: required, a whole number of pixels');
+      await id(page, 'export-width').fill('10');
 
       // Sprites at 160 × 90, transparent: both parts, the atlas naming the PNG; the core's bytes.
       const small = { width: 160, height: 90 };
@@ -182,6 +188,10 @@ describe('Export panel: the drawn formats (issue 11, "Done means")', () => {
       await id(page, 'export-status').evaluate((e) => { e.textContent = ''; e.classList.remove('error'); });
       await id(page, 'export-picture').scrollIntoViewIfNeeded();
       await page.screenshot({ path: SCREENSHOTS + 'app-export-drawn.png' });
+      // Last, as a new fps resamples the timeline: 0 is refused saying the range is open at 0.
+      await id(page, 'export-fps').fill('0');
+      await id(page, 'export-download').click();
+      await expect.poll(() => id(page, 'export-status').textContent()).toBe('fps: frames / s: must be a number in (0, 1000] (got "0")');
       expect(app.problems).toEqual([]);
     } finally {
       await app.close();

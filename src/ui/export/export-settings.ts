@@ -125,20 +125,24 @@ export class SettingsForm {
 
   read(picture = this.draws()): Read {
     const v = (k: string) => this.inputs[k].value.trim();
-    const number = (k: string, label: string, min: number, max: number, integer = false): number | string => {
+    // `above` makes the lower end open: (min, max], said so in the message.
+    const number = (k: string, label: string, min: number, max: number, integer = false, above = false): number | string => {
       const x = Number(v(k));
-      if (v(k) === '' || !Number.isFinite(x) || x < min || x > max || (integer && !Number.isInteger(x))) {
-        return `${label}: must be ${integer ? 'a whole number' : 'a number'} in [${min}, ${max}] (got "${v(k)}")`;
+      if (v(k) === '') return `${label}: required, ${integer ? 'a whole number' : 'a number'} in ${above ? '(' : '['}${min}, ${max}]`;
+      if (!Number.isFinite(x) || (above ? x <= min : x < min) || x > max || (integer && !Number.isInteger(x))) {
+        return `${label}: must be ${integer ? 'a whole number' : 'a number'} in ${above ? '(' : '['}${min}, ${max}] (got "${v(k)}")`;
       }
       return x;
     };
-    const fps = number('fps', 'frames / s', Number.MIN_VALUE, MAX_EXPORT_FPS);
-    if (typeof fps === 'string') return { ok: false, field: 'fps', message: fps.replace(String(Number.MIN_VALUE), '0') };
+    const fps = number('fps', 'frames / s', 0, MAX_EXPORT_FPS, false, true);
+    if (typeof fps === 'string') return { ok: false, field: 'fps', message: fps };
     const seconds = number('seconds', 'trial', 0.1, MAX_TIMELINE_SECONDS);
     if (typeof seconds === 'string') return { ok: false, field: 'seconds', message: seconds };
     const px = (k: string) => (v(k) === '' ? NaN : Number(v(k)));
     const background = v('background') === 'transparent' ? null : v('bg-colour');
     const draw = { width: px('width'), height: px('height'), background };
+    const empty = (['width', 'height'] as const).find((k) => v(k) === '');
+    if (picture && empty) return { ok: false, field: empty, message: `${empty}: required, a whole number of pixels` };
     const bad = picture ? checkDraw(draw) : null;
     if (bad) return { ok: false, field: bad.slice(0, bad.indexOf(':')), message: bad };
     const count = number('strobe-count', 'copies', 1, MAX_STROBE_COPIES, true);
