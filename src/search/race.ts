@@ -106,25 +106,26 @@ export function upperBound(members: readonly number[], values: readonly number[]
   return pairedBound(members.map((k, j) => values[j] - incumbent[k]));
 }
 
-// The first rule's arithmetic, kept operation for operation so that recorded runs replay bit for bit.
-function pairedBound(d: readonly number[]): number {
+// The mean and the sum of squared deviations, in the first rule's order of operations (so that
+// recorded runs replay bit for bit); both rules read them.
+function meanSs(d: readonly number[]): { mean: number; ss: number } {
   const n = d.length;
   let mean = 0;
   for (let j = 0; j < n; j++) mean += d[j];
   mean /= n;
   let ss = 0;
   for (let j = 0; j < n; j++) ss += (d[j] - mean) * (d[j] - mean);
-  return mean + Z95 * Math.sqrt(ss / (n - 1) / n);
+  return { mean, ss };
+}
+
+function pairedBound(d: readonly number[]): number {
+  const { mean, ss } = meanSs(d);
+  return mean + Z95 * Math.sqrt(ss / (d.length - 1) / d.length);
 }
 
 function meanSd(d: readonly number[]): { mean: number; sd: number } {
-  const n = d.length;
-  let mean = 0;
-  for (let j = 0; j < n; j++) mean += d[j];
-  mean /= n;
-  let ss = 0;
-  for (let j = 0; j < n; j++) ss += (d[j] - mean) * (d[j] - mean);
-  return { mean, sd: n > 1 ? Math.sqrt(ss / (n - 1)) : 0 };
+  const { mean, ss } = meanSs(d);
+  return { mean, sd: d.length > 1 ? Math.sqrt(ss / (d.length - 1)) : 0 };
 }
 
 /**
