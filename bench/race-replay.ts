@@ -46,8 +46,8 @@ async function climbs(name: string, seed: number, trials: number) {
 }
 
 /** Per trial, the batches of member costs racing runs (trial-units). */
-export function tasks(cases: readonly ScoredCandidate[], rule: RaceRule, divisor: number): number[][][] {
-  const order = raceOrder(M), batches = raceBatches(rule, M), reads = replayRace(cases, rule);
+export function tasks(cases: readonly ScoredCandidate[], rule: RaceRule, divisor: number, workers = 1): number[][][] {
+  const order = raceOrder(M), batches = raceBatches(rule, M, workers), reads = replayRace(cases, rule);
   return reads.map((read, t) => {
     const out: number[][] = [];
     if (cases[t].unchanged) return out;
@@ -106,14 +106,15 @@ export async function raceReplay(trials = 200, divisors = [2.5, 2, 1.5]) {
     const row: Record<string, unknown> = { name, seed, trials, accepted: cases.filter((c) => c.accepted && !c.unchanged).length,
       changed: cases.filter((c) => !c.unchanged).length, singleTrials };
     for (const rule of ['paired', 'pooled'] as RaceRule[]) for (const divisor of rule === 'pooled' ? divisors : [DEFAULT_ENSEMBLE.dtDivisor]) {
-      const work = tasks(cases, rule, divisor);
+      const work = tasks(cases, rule, divisor); // one worker: the members read (pooled) or run in pairs (paired)
+      const work2 = tasks(cases, rule, divisor, 2);
       const units = 2 + 2 * divisor + work.flat(2).reduce((a, b) => a + b, 0); // the start's re-scoring included
       const reads = replayRace(cases, rule);
       row[`${rule}@dt/${divisor}`] = {
         stepsRatioToSingle: +(units / singleTrials).toFixed(2),
         wronglyDropped: cases.filter((c, t) => c.accepted && !c.unchanged && reads[t] < M).length,
         droppedOnOneMember: reads.filter((r) => r === 1).length,
-        ...(divisor === DEFAULT_ENSEMBLE.dtDivisor ? { speedup1to2Workers: Object.fromEntries([2, 3].map((L) => [`lookahead${L}`, +((units - 2 - 2 * divisor) / schedule(cases, work, 2, L)).toFixed(2)])) } : {}),
+        ...(divisor === DEFAULT_ENSEMBLE.dtDivisor ? { speedup1to2Workers: Object.fromEntries([2, 3].map((L) => [`lookahead${L}`, +((units - 2 - 2 * divisor) / schedule(cases, work2, 2, L)).toFixed(2)])) } : {}),
       };
     }
     rows.push(row);

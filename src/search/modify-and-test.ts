@@ -29,7 +29,7 @@ export interface TrialRecord {
   accepted: boolean;
   failed: boolean;
   fell: boolean;
-  steps: number; // simulated for this trial (0: a proposal that changed nothing, its result reused)
+  steps: number; // simulated for this trial's members read (0: a proposal that changed nothing, its result reused)
   members?: number; // members scored (ensemble objective)
   raced?: boolean; // dropped early by racing
 }
@@ -39,7 +39,7 @@ export interface SearchRun {
   history: TrialRecord[];
   failedTrials: number;
   fellTrials: number;
-  steps: number; // simulated steps, every member and the start's re-scoring (discarded speculation excluded)
+  steps: number; // simulated steps of every member read and the start's re-scoring (discarded speculation and members run past a drop excluded)
 }
 
 /** What modify-and-test needs to know of the objective (from the job's TrialSettings). */
@@ -54,6 +54,7 @@ export interface ModifySettings extends StepSettings {
   anneal?: AnnealSchedule; // simulated annealing when given
   objective?: ObjectiveShape; // default the single trial
   lookahead?: number; // trials scored at once (speculation); default the evaluator's workers (+1 under 'pooled' racing). Never changes a result.
+  batches?: readonly number[]; // racing: members requested at a time, in read order (default raceBatches); never changes a result (benchmarks)
   signal?: AbortSignal;
 }
 
@@ -100,7 +101,7 @@ export async function modifyAndTest(ev: Evaluator, space: Space, start: Scored, 
   const racing = shape.race && shape.members > 2;
   const order = racing ? raceOrder(shape.members) : [];
   const rule = shape.raceRule ?? LEGACY_RACE_RULE;
-  const batches = racing ? raceBatches(rule, shape.members) : [];
+  const batches = racing ? (s.batches ?? raceBatches(rule, shape.members, ev.workers)) : [];
   let current: Incumbent = { ...start, members: null, result: null, spread: NO_SPREAD };
   let spread = NO_SPREAD; // pooled over decided trials, in trial order
   const out = emptyRun(start);
@@ -128,9 +129,9 @@ export async function modifyAndTest(ev: Evaluator, space: Space, start: Scored, 
         seen.push({ member: batch[j], r: rs[j] });
         d.push(pairedDifference(rs[j], batch[j], inc.members));
         if (cannotBeat(rule, d, shape.members, inc.spread, margin)) {
-          const partial = combineMembers(seen.map((m) => m.r), shape.members);
-          for (let l = j + 1; l < batch.length; l++) partial.steps += rs[l].steps; // run, not read
-          return { r: partial, d };
+          // Members of the batch after this one ran but are not read: like discarded speculation,
+          // not counted, so the steps are the same whatever the batches (and the workers).
+          return { r: combineMembers(seen.map((m) => m.r), shape.members), d };
         }
       }
     }

@@ -148,7 +148,21 @@ export class TaskPool<J, T, R> {
       else if (task && m.type === 'error') task.done(this.failed(`error in the worker: ${m.message}`, task.x));
       else if (task) task.done(this.failed(`the worker answered task ${m.type === 'result' ? m.id : '?'} instead of ${task.id}`, task.x));
     }
-    this.dispatch();
+    // The caller that just got a result usually asks for its next task at once (a raced trial's next
+    // member), in promise callbacks that run after this handler: hand the free worker out only then,
+    // so that task goes first by its priority instead of waiting behind a speculative one that took
+    // the worker meanwhile (a running task cannot be taken back).
+    this.dispatchSoon();
+  }
+
+  private dispatchPending = false;
+  private dispatchSoon(): void {
+    if (this.dispatchPending) return;
+    this.dispatchPending = true;
+    afterCallbacks(() => {
+      this.dispatchPending = false;
+      if (!this.closed) this.dispatch();
+    });
   }
 
   /** The worker in `slot` died (`retry`: its task may run again) or hung (it is killed here). */
@@ -246,6 +260,18 @@ export class TaskPool<J, T, R> {
     for (const slot of this.slots) this.kill(slot);
     this.slots.length = 0;
   }
+}
+
+/**
+ * Runs fn as a new task of the event loop, after the promise callbacks queued now: setImmediate in
+ * Node, a MessageChannel message in browsers (setTimeout(0) may wait 1–4 ms).
+ */
+function afterCallbacks(fn: () => void): void {
+  const g = globalThis as { setImmediate?: (f: () => void) => void };
+  if (typeof g.setImmediate === 'function') { g.setImmediate(fn); return; }
+  const ch = new MessageChannel();
+  ch.port1.onmessage = () => { ch.port1.close(); fn(); };
+  ch.port2.postMessage(null);
 }
 
 function isMemberTask(x: unknown): x is MemberTask {

@@ -1,6 +1,7 @@
 // Racing a candidate against the incumbent under the ensemble objective (modify-and-test only).
-// Members are read in a fixed order and requested in fixed batches (both depend only on M and the
-// rule, never on the number of workers, so a run is bit-identical however many workers it had).
+// Members are read in a fixed order (it depends only on M), one at a time, so a run is bit-identical
+// however many workers it had; they are requested in batches that may depend on the workers (a
+// batch only decides what runs at once, and the steps a run reports are the members it read).
 // From the paired differences d_k = c_k − i_k between the candidate's and the incumbent's member
 // scores, a candidate is dropped as soon as an upper bound on what the full ensemble would find
 // falls below the margin (0, or T·ln u for annealing: the acceptance test "c > i + T·ln u"
@@ -49,17 +50,18 @@ export function raceOrder(members: number): number[] {
 }
 
 /**
- * How many members are requested at a time, in read order (sizes summing to M). 'paired': two at a
- * time (both workers of a 2-core machine on one candidate). 'pooled': the first two dt members one
- * at a time, so that a drop after either saves the rest, then the rest in pairs: a candidate that
- * gets that far is usually scored in full (a close call or an acceptance), and running its costly
- * dt/2.5 members side by side keeps two workers on it instead of on speculation that an acceptance
- * discards. A batch may run past the member where the bound stops, which costs those steps but
- * changes no result: the decision reads the members in order, one at a time.
+ * How many members are requested at a time, in read order (sizes summing to M). With one worker,
+ * one at a time under 'pooled' (nothing runs past the member where the bound stops). With more,
+ * 'pooled' requests the first two dt members one at a time, so that a drop after either saves the
+ * rest, then the rest in pairs: a candidate that gets that far is usually scored in full (a close
+ * call or an acceptance), and running its costly dt/2.5 members side by side keeps two workers on it
+ * instead of on speculation that an acceptance discards. 'paired': two at a time (its first check
+ * needs two). A member run past the one where the bound stopped is not read and not counted.
  */
-export function raceBatches(rule: RaceRule, members: number): number[] {
+export function raceBatches(rule: RaceRule, members: number, workers = 1): number[] {
   const out: number[] = [];
   let left = members;
+  if (rule === 'pooled' && workers <= 1) return new Array<number>(members).fill(1);
   if (rule === 'pooled') for (let j = 0; j < 2 && left > 0; j++, left--) out.push(1);
   for (; left > 0; left -= 2) out.push(Math.min(2, left));
   return out;

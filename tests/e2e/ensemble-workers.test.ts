@@ -3,6 +3,8 @@
 import { readFileSync } from 'node:fs';
 import { describe, expect, it } from 'vitest';
 import { DEFAULT_ENSEMBLE, type EvalJob } from '../../src/search/evaluation.ts';
+import { createInlineEvaluator } from '../../src/search/evaluator.ts';
+import { modifyAndTest } from '../../src/search/modify-and-test.ts';
 import { stream } from '../../src/search/rng.ts';
 import { makeSpace, randomPoint } from '../../src/search/space.ts';
 import { compile } from '../../src/sim/index.ts';
@@ -25,4 +27,29 @@ describe('ensemble members in Chromium', () => {
     expect(key(web)).toEqual(key(inline));
     expect(key(threads)).toEqual(key(inline));
   }, 120_000);
+});
+
+describe('a raced climb in Chromium', () => {
+  it('modify-and-test with the ensemble objective is bit-identical in 1 and 2 Web Workers and in this thread', async () => {
+    const creature = JSON.parse(readFileSync('public/creatures/luxo.json', 'utf8'));
+    const job: EvalJob = { creature, space: { nState: 3, interpolation: 'hold', duration: 0.12, timing: 'fixed' },
+      trial: { duration: 1, metric: 'distance', fallGuard: false, ensemble: { ...DEFAULT_ENSEMBLE, seed: 3 } } };
+    const space = makeSpace(compile(creature), job.space);
+    const start = randomPoint(space, stream(4, 'random', 0));
+    const settings = { rule: 'random-delta' as const, changes: 1, deltaStart: 0.5, trials: 24,
+      objective: { members: DEFAULT_ENSEMBLE.members, race: true, raceRule: DEFAULT_ENSEMBLE.raceRule } };
+    const inline = await modifyAndTest(createInlineEvaluator(job), space, { x: start, score: -Infinity }, settings, 5, 0);
+    const page = await env.browser().newPage();
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(env.url());
+    await page.waitForFunction(() => window.windupTest !== undefined);
+    const climb = (w: number) => page.evaluate(([j, x, s, w]) => window.windupTest!.climbInWorkers(j, x, s, 5, w), [job, Array.from(start), settings, w] as const);
+    const [one, two] = [await climb(1), await climb(2)];
+    await page.close();
+    expect(errors).toEqual([]);
+    const want = { best: inline.best.score, steps: inline.steps, history: inline.history.map((h) => [h.score, h.accepted, h.steps]) };
+    expect(inline.history.some((h) => h.raced)).toBe(true); // racing dropped some, so the members were read one by one
+    for (const got of [one, two]) expect({ best: got.best, steps: got.steps, history: got.history }).toEqual(want);
+  }, 180_000);
 });

@@ -4,6 +4,9 @@
 import type { EvalJob, EvalResult } from '../../search/evaluation.ts';
 import type { PoolOptions } from '../../search/pool.ts';
 import { createWebPool } from '../../search/web-pool.ts';
+import { modifyAndTest, type ModifySettings } from '../../search/modify-and-test.ts';
+import { makeSpace } from '../../search/space.ts';
+import { compile } from '../../sim/index.ts';
 import { byId } from './dom.ts';
 import { ErrorBox } from './errors.ts';
 import { GaitMenu } from './gait-menu.ts';
@@ -212,11 +215,34 @@ declare global {
     windupTest?: {
       evaluateInWorkers(job: EvalJob, points: number[][], workers?: number, options?: PoolOptions): Promise<EvalResult[]>;
       assessTrust(creature: CreatureFile, gait: GaitFile, options: TrustOptions): Promise<TrustReport>; // in the app's analysis workers
+      climbInWorkers(job: EvalJob, start: number[], settings: Omit<ModifySettings, 'signal'>, seed: number, workers: number): Promise<ClimbDigest>;
     };
     windupApp?: { doc(): Doc; store: Store; live: LiveView };
   }
 }
+/** A modify-and-test climb's result as the browser tests compare it, and its wall time in the page. */
+export interface ClimbDigest {
+  seconds: number;
+  best: number;
+  steps: number;
+  history: [number, boolean, number][]; // per trial: score, accepted, steps
+  tasks: number; // member trials the workers ran (discarded speculation included)
+}
+
 window.windupTest = {
+  async climbInWorkers(job, start, settings, seed, workers) {
+    const pool = createWebPool(job, workers);
+    try {
+      const x = Float64Array.from(start);
+      for (let i = 0; i < 3; i++) await pool.evaluate([x]); // every worker loaded and warm
+      const before = pool.completed, t0 = performance.now();
+      const run = await modifyAndTest(pool, makeSpace(compile(job.creature), job.space), { x, score: -Infinity }, settings, seed, 0);
+      return { seconds: (performance.now() - t0) / 1000, best: run.best.score, steps: run.steps,
+        history: run.history.map((h) => [h.score, h.accepted, h.steps]), tasks: pool.completed - before };
+    } finally {
+      await pool.close();
+    }
+  },
   assessTrust: (creature, gait, options) => verdicts.check(creature, gait, options),
   async evaluateInWorkers(job, points, workers = 2, options = {}) {
     const pool = createWebPool(job, workers, options);
