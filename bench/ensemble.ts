@@ -17,8 +17,8 @@ import { compile, compileGait, runTrial } from '../src/sim/index.ts';
 
 const pub = (p: string) => new URL(`../public/${p}`, import.meta.url);
 
-/** SE/|mean| of every shipped gait's ensemble mean at M = 4, 8, 16, 32 (members are nested: M's members are the first M of 32). */
-export function gaitStandardErrors(ms = [4, 8, 16, 32]) {
+/** SE/|mean| of every shipped gait's ensemble mean at M = 4, 5, 6, 8, 16, 32 (members are nested: M's members are the first M of 32). */
+export function gaitStandardErrors(ms = [4, 5, 6, 8, 16, 32]) {
   const creatures = new Map<string, ReturnType<typeof parseCreatureText>>();
   const rows = [];
   for (const file of readdirSync(pub('gaits')).filter((f) => f.endsWith('.json')).sort()) {
@@ -144,4 +144,34 @@ export async function fig6Ensemble(runs = 1) {
   } finally {
     await pool.close();
   }
+}
+
+/**
+ * What M costs in the search (docs/synthesis.md, Racing): for each creature and seed, the single
+ * objective's climb and the raced ensemble climbs at each M (their own paths, one worker, `pooled`),
+ * from the best of 12 random gaits: simulated steps against the single climb's, acceptances, best.
+ */
+export async function costByMembers(names = ['bounder', 'cheetah', 'luxo'], seeds = [1, 2], trials = 200, ms = [4, 5, 6]) {
+  const rows = [];
+  for (const name of names) {
+    const c = parseCreatureText(readFileSync(pub(`creatures/${name}.json`), 'utf8'));
+    if (!c.ok) throw new Error(name);
+    const s = experimentSettings(c.value, 1, 1e-4);
+    const space = makeSpace(compile(c.value), s.space);
+    const single = { creature: c.value, space: s.space, trial: { ...s.trial, ensemble: undefined } };
+    for (const seed of seeds) {
+      const start = (await generateAndTest(createInlineEvaluator(single), space, 12, 1, seed)).modes[0].x;
+      const step = { rule: 'random-delta' as const, changes: 1, deltaStart: 0.5, trials };
+      const one = await modifyAndTest(createInlineEvaluator(single), space, { x: start, score: -Infinity }, step, seed, 0);
+      const byM: Record<string, unknown> = {};
+      for (const members of ms) {
+        const e = { ...DEFAULT_ENSEMBLE, members, seed: 1 };
+        const ev = createInlineEvaluator({ ...single, trial: { ...single.trial, ensemble: e } });
+        const r = await modifyAndTest(ev, space, { x: start, score: -Infinity }, { ...step, objective: { members, race: true, raceRule: e.raceRule } }, seed, 0);
+        byM[members] = { stepsRatioToSingle: +(r.steps / one.steps).toFixed(2), accepted: r.history.filter((h) => h.accepted).length, best: +r.best.score.toFixed(4) };
+      }
+      rows.push({ creature: name, seed, trials, singleBest: +one.best.score.toFixed(4), byM });
+    }
+  }
+  return rows;
 }

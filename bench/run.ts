@@ -2,7 +2,7 @@
 import { simSpeed } from './sim-speed.ts';
 import { dtStudy } from './dt-study.ts';
 import { searchSpeed } from './search-speed.ts';
-import { ensembleCost, fig6Ensemble, gaitStandardErrors } from './ensemble.ts';
+import { costByMembers, ensembleCost, fig6Ensemble, gaitStandardErrors } from './ensemble.ts';
 import { exportSpeed, loopPhase } from './export-speed.ts';
 import { shardSpeed } from './shard-speed.ts';
 import { raceReplay } from './race-replay.ts';
@@ -23,6 +23,8 @@ if (which === 'all' || which === 'ensemble' || which === 'ensemble-quick') {
 if (which === 'race-replay') out.raceReplay = await raceReplay(); // not in 'all': 6 full-evaluation climbs
 // Only the standard-error table (docs/synthesis.md "Choosing M"), without the search benchmarks.
 if (which === 'ensemble-se') out.ensemble = { standardErrorOfShippedGaits: gaitStandardErrors() };
+// What M costs in the search (docs/synthesis.md, Racing): not in 'all', 24 climbs.
+if (which === 'ensemble-m') out.ensembleCostByMembers = await costByMembers();
 if (which === 'all' || which === 'export') {
   out.exportSpeed = await exportSpeed();
   out.exportLoopPhase = loopPhase();

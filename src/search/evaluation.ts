@@ -23,7 +23,7 @@ export interface RobustStarts {
  * knife-edge events decided by the O(dt) error are averaged too. Plain data (the app fills it in).
  */
 export interface EnsembleSettings {
-  members: number; // M, default 4 (CLI --ensemble M, at most 256)
+  members: number; // M, default 5: the smallest M whose standard error is under 1 % for every shipped gait (docs/synthesis.md); CLI --ensemble M, at most 256
   jointDeg: number; // each joint's initial angle moves by up to ± this, deg; default 0.5
   rootVelocity: number; // the initial forward velocity moves by up to ± this, m/s; default 0.01
   seed: number; // member k's perturbation draws from stream(seed, 'start', k)
@@ -32,7 +32,7 @@ export interface EnsembleSettings {
   raceRule?: RaceRule; // the bound racing uses (race.ts); default 'pooled'; absent (settings recorded before it): 'paired'
 }
 
-export const DEFAULT_ENSEMBLE: Omit<EnsembleSettings, 'seed'> = { members: 4, jointDeg: 0.5, rootVelocity: 0.01, dtDivisor: 2.5, race: true, raceRule: 'pooled' };
+export const DEFAULT_ENSEMBLE: Omit<EnsembleSettings, 'seed'> = { members: 5, jointDeg: 0.5, rootVelocity: 0.01, dtDivisor: 2.5, race: true, raceRule: 'pooled' };
 export const MAX_MEMBERS = 256;
 
 export interface TrialSettings {

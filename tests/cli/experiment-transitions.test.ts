@@ -23,7 +23,7 @@ describe('windup experiment transitions', () => {
     const r = windup('experiment', 'transitions', '--creatures', 'luxo', '--seeds', '1', '--first-seed', '2', '--random', '6', '--trials', '6',
       '--members', '2', '--cycles', '12', '--workers', '0', '--out', out, '--csv', csv);
     expect(r.code, r.stderr).toBe(0);
-    expect(r.stderr).toMatch(/1 creatures × 1 seeds × 2 = 2 gaits, each synth 6 random \+ 6 modify-and-test candidates \(ensemble objective/);
+    expect(r.stderr).toMatch(/1 creatures × 1 seeds × 2 = 2 gaits, each synth 6 random \+ 6 modify-and-test candidates \(ensemble objective, M = 5/);
     const summary = JSON.parse(r.stdout);
     expect(summary.gaits).toBe(2);
     const file = JSON.parse(readFileSync(out, 'utf8'));
@@ -34,7 +34,7 @@ describe('windup experiment transitions', () => {
     if (!luxo.ok) throw new Error('luxo');
     for (const g of file.gaits) {
       // The gait is what `windup synth --seed 2` writes: its provenance records the ensemble objective.
-      expect(g.gait.provenance.settings.trial.ensemble).toMatchObject({ seed: 2, race: true });
+      expect(g.gait.provenance.settings.trial.ensemble).toMatchObject({ seed: 2, race: true, members: 5 });
       expect(g.gait.provenance.trust.verdict).toBe(g.verdict);
       // The numbers are the gait's verdict, recomputed here from the file.
       const t = assessTrust(luxo.value, g.gait, { members: 2, cycles: 12 });

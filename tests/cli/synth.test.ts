@@ -27,7 +27,7 @@ describe('windup synth', () => {
       expect(summary).toHaveProperty(key);
     }
     expect(summary.trials).toBe(20);
-    expect(summary.members).toBe(4); // the ensemble objective by default
+    expect(summary.members).toBe(5); // the ensemble objective by default
     expect(summary.objectiveStandardError).toBeGreaterThan(0);
     expect(summary.objective).toBeGreaterThanOrEqual(summary.randomBestScore); // both ensemble means
     expect(r.stderr).toMatch(/phase 2 \(random-delta\): 12\/12/); // progress with an ETA on stderr

@@ -5,7 +5,7 @@
 import { readFile } from 'node:fs/promises';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
-import { Evaluation } from '../../src/search/evaluation.ts';
+import { DEFAULT_ENSEMBLE, Evaluation } from '../../src/search/evaluation.ts';
 import { fromGaitFile, makeSpace } from '../../src/search/space.ts';
 import type { SynthSettings } from '../../src/search/synth.ts';
 import { compile, compileGait, runTrial } from '../../src/sim/index.ts';
@@ -98,7 +98,7 @@ describe('optimiser in Chromium', () => {
         await page.getByTestId('optimise-stop').click();
         await untilStatus(page, /^Stopped/);
         const text = await status(page);
-        const best = /best so far (-?\d+\.\d+) m \(mean of 4\)/.exec(text)?.[1];
+        const best = new RegExp(`best so far (-?\\d+\\.\\d+) m \\(mean of ${DEFAULT_ENSEMBLE.members}\\)`).exec(text)?.[1];
         expect(best, text).toBeDefined();
         const card = Number(/(-?\d+\.\d+) m/.exec((await page.getByTestId('gallery-item').first().textContent())!)![1]);
         expect(Number(best)).toBeGreaterThan(card); // phase 2 improved on the best random gait, and that is kept
@@ -108,10 +108,10 @@ describe('optimiser in Chromium', () => {
         await page.waitForFunction(() => window.windupApp!.doc().gait.provenance?.createdBy === 'windup app');
         const applied = await doc(page);
         const prov = applied.gait.provenance as unknown as { settings: SynthSettings; objective: number; members: number };
-        expect(prov.members).toBe(4);
+        expect(prov.members).toBe(DEFAULT_ENSEMBLE.members);
         const sp = makeSpace(compile(applied.creature), prov.settings.space);
         const r = new Evaluation({ creature: applied.creature, space: prov.settings.space, trial: prov.settings.trial }).evaluate(fromGaitFile(sp, applied.gait));
-        expect(r.members).toBe(4);
+        expect(r.members).toBe(DEFAULT_ENSEMBLE.members);
         expect(r.score.toFixed(3)).toBe(best);
         expect(r.score).toBe(prov.objective);
         // `score` is the nominal trial's, as the CLI records it: what `windup simulate` reproduces.

@@ -80,7 +80,7 @@ describe('racing rounds and bound', () => {
 async function cases(file: string, duration: number, trials: number, seed: number) {
   const creature = JSON.parse(readFileSync(file, 'utf8'));
   const spec = { nState: file.includes('luxo') ? 3 : 4, interpolation: 'hold' as const, duration: file.includes('luxo') ? 0.12 : 0.08, timing: 'fixed' as const };
-  const job: EvalJob = { creature, space: spec, trial: { duration, metric: 'distance', fallGuard: false, ensemble: { ...DEFAULT_ENSEMBLE, seed } } };
+  const job: EvalJob = { creature, space: spec, trial: { duration, metric: 'distance', fallGuard: false, ensemble: { ...DEFAULT_ENSEMBLE, members: 4, seed } } };
   const ev = createInlineEvaluator(job);
   const space = makeSpace(compile(creature), spec);
   const start = (await generateAndTest(ev, space, 6, 1, seed)).modes[0].x;

@@ -73,7 +73,7 @@ describe('synthesis', () => {
 
   it('defaults to the ensemble objective; it reports the mean and its standard error, and records a nominal score a replay reproduces', async () => {
     const d = defaultSettings(luxo, { seed: 4 });
-    expect(d.trial.ensemble).toMatchObject({ members: 4, jointDeg: 0.5, rootVelocity: 0.01, dtDivisor: 2.5, race: true, raceRule: 'pooled', seed: 4 });
+    expect(d.trial.ensemble).toMatchObject({ members: 5, jointDeg: 0.5, rootVelocity: 0.01, dtDivisor: 2.5, race: true, raceRule: 'pooled', seed: 4 });
     const s = small({ random: 6, trials: 12 });
     s.trial = { ...s.trial, duration: 0.8, ensemble: { ...d.trial.ensemble!, members: 4, seed: 3 } };
     const r = await run(s, 2);
