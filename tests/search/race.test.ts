@@ -21,7 +21,9 @@ describe('racing rounds and bound', () => {
     expect(raceBatches('paired', 4)).toEqual([2, 2]);
     expect(raceBatches('pooled', 4)).toEqual([1, 1, 1, 1]); // one worker: nothing runs past a drop
     expect(raceBatches('pooled', 4, 2)).toEqual([1, 1, 2]);
-    expect(raceBatches('pooled', 7, 2)).toEqual([1, 1, 2, 2, 1]);
+    expect(raceBatches('pooled', 5, 2)).toEqual([1, 1, 1, 2]); // the dt members 0, 2, 4 one at a time, then 1 and 3
+    expect(raceBatches('pooled', 7, 2)).toEqual([1, 1, 1, 1, 2, 1]);
+    expect(raceBatches('pooled', 8, 3)).toEqual([1, 1, 1, 1, 3, 1]);
     for (const m of [1, 2, 3, 8, 256]) for (const r of ['paired', 'pooled'] as const) for (const w of [1, 2, 8])
       expect(raceBatches(r, m, w).reduce((a, b) => a + b, 0)).toBe(m);
     expect([1, 2, 3, 4].map((read) => membersRun(read, [1, 1, 2]))).toEqual([1, 2, 4, 4]); // a stop after the third pays the fourth
