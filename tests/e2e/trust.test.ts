@@ -75,7 +75,7 @@ describe('trust verdicts in Chromium', () => {
       expect(Number(await page.locator('#opt-members').inputValue())).toBe(DEFAULT_ENSEMBLE.members);
       await page.getByTestId('optimise-start').click();
       await untilStatus(page, /^done/);
-      expect(await page.getByTestId('optimise-status').textContent()).toMatch(/best -?\d+\.\d{3} m \(mean of 4\)/);
+      expect(await page.getByTestId('optimise-status').textContent()).toMatch(new RegExp(`best -?\\d+\\.\\d{3} m \\(mean of ${DEFAULT_ENSEMBLE.members}\\)`));
       const best = await settled(page, '[data-testid="best-verdict"]');
       expect(VERDICTS).toContain(best);
       await page.waitForFunction(() => [...document.querySelectorAll('[data-testid="gallery-item"] [data-testid="verdict"]')]
