@@ -121,13 +121,14 @@ describe('trust verdicts in Chromium', () => {
       }
       // A crafted link with M = 999 and a made-up objective: refused, naming the fields; defaults kept.
       const d = await doc(page);
-      const bad = await shareUrl(env.url(), { creature: d.creature, gait: d.gait, settings: { members: '999', objective: 'magic', race: 'off' } });
+      const bad = await shareUrl(env.url(), { creature: d.creature, gait: d.gait, settings: { members: '999', objective: 'magic', race: 'off', random: '2.5' } });
       const third = await openApp(env.browser(), '', { path: bad, clean: false });
       try {
         await third.page.waitForFunction(() => /Ensemble M/.test(document.querySelector('[data-testid="errors"]')!.textContent ?? ''));
         const errs = (await third.page.getByTestId('errors').textContent())!;
         expect(errs).toMatch(/Ensemble M: must be in 1–256 \(got 999\)/);
         expect(errs).toMatch(/Objective: no option "magic"/);
+        expect(errs).toMatch(/Random gaits N: must be a whole number \(got 2\.5\)/); // a count is never rounded silently
         const values = await third.page.evaluate(() => ['objective', 'members', 'race'].map((k) => document.querySelector<HTMLInputElement>(`#opt-${k}`)!.value));
         expect(values).toEqual(['ensemble', String(DEFAULT_ENSEMBLE.members), 'off']); // the valid one is taken
       } finally {

@@ -17,11 +17,16 @@ export const STRATEGY_LABELS: Record<Strategy, string> = {
 };
 
 type Input = HTMLInputElement | HTMLSelectElement;
-export interface Field { input: Input; wrap: HTMLLabelElement; label: string; main: boolean }
+export interface Field { input: Input; wrap: HTMLLabelElement; label: string; main: boolean; whole?: boolean }
 
 function num(label: string, id: string, value: number, min: number, max: number, step = 1, title?: string, main = false): Field {
   const input = h('input', { type: 'number', id, value, min, max, step, title });
   return { input, label, main, wrap: h('label', { class: 'field', for: id, title }, h('span', { text: label }), input) };
+}
+
+/** A count (gaits, trials, members, workers, a seed): refused unless whole, never silently rounded. */
+function count(...args: Parameters<typeof num>): Field {
+  return { ...num(...args), whole: true };
 }
 
 // `wide`: two grid columns, so that a long option ("random delta (c)") is not cut off.
@@ -34,16 +39,16 @@ function choice(label: string, id: string, options: [string, string][], value: s
 export function makeFields(cores: number) {
   return {
     // Shown at the top of the panel (main = true).
-    random: num('Random gaits N', 'opt-random', 60, 1, 10000, 1, 'Phase 1: random gaits tried once each', true),
-    keep: num('Show best K', 'opt-keep', 6, 1, 12, 1, 'Distinct random gaits shown in the gallery', true),
+    random: count('Random gaits N', 'opt-random', 60, 1, 10000, 1, 'Phase 1: random gaits tried once each', true),
+    keep: count('Show best K', 'opt-keep', 6, 1, 12, 1, 'Distinct random gaits shown in the gallery', true),
     from: choice('Improve from', 'opt-from', [['random', 'best random gait'], ['editor', "the editor's gait"]], 'random', undefined, true, true),
     strategy: choice('Strategy', 'opt-strategy', STRATEGIES.map((s) => [s, STRATEGY_LABELS[s]]), 'random-delta', undefined, true, true),
-    trials: num('Trials / run', 'opt-trials', 300, 0, 100000, 10, 'Phase 2: modify-and-test trials per run', true),
-    changes: num('Changes / trial', 'opt-changes', 1, 1, 20, 1, undefined, true),
-    runs: num('Runs', 'opt-runs', 1, 1, 6, 1, 'Independent phase-2 runs from the best distinct modes', true),
-    seed: num('Seed', 'opt-seed', 1, 0, 2 ** 31, 1, undefined, true),
+    trials: count('Trials / run', 'opt-trials', 300, 0, 100000, 10, 'Phase 2: modify-and-test trials per run', true),
+    changes: count('Changes / trial', 'opt-changes', 1, 1, 20, 1, undefined, true),
+    runs: count('Runs', 'opt-runs', 1, 1, 6, 1, 'Independent phase-2 runs from the best distinct modes', true),
+    seed: count('Seed', 'opt-seed', 1, 0, 2 ** 31, 1, undefined, true),
     // Under "Search space, trial, optimiser settings and workers".
-    states: num('States', 'opt-states', 0, 1, 12, 1, 'Poses in the ring (random phase)'),
+    states: count('States', 'opt-states', 0, 1, 12, 1, 'Poses in the ring (random phase)'),
     duration: num('State ms', 'opt-duration', 0, 5, 2000, 5),
     timing: choice('Timing', 'opt-timing', [['fixed', 'fixed'], ['period', 'search T'], ['durations', 'search each duration']], 'fixed', undefined, false, true),
     interp: choice('Interpolation', 'opt-interp', [['hold', 'hold'], ['linear', 'linear']], 'hold'),
@@ -53,19 +58,19 @@ export function makeFields(cores: number) {
     maxTurn: num('Max turn (deg)', 'opt-max-turn', 0, 0, 3600, 5, 'A trial fails when the body turns further than this; 0 = no limit (CLI --max-turn)'),
     objective: choice('Objective', 'opt-objective', [['ensemble', 'ensemble mean'], ['single', 'single trial (paper)']], 'ensemble',
       'Ensemble: each gait scores the mean over M perturbed starts, odd members at dt/2.5 (CLI default); single: one nominal trial (CLI --single)', false, true),
-    members: num('Ensemble M', 'opt-members', DEFAULT_ENSEMBLE.members, 1, MAX_MEMBERS, 1, 'Perturbed starts in the ensemble mean, ±0.5° per joint, ±0.01 m/s (CLI --ensemble M)'),
+    members: count('Ensemble M', 'opt-members', DEFAULT_ENSEMBLE.members, 1, MAX_MEMBERS, 1, 'Perturbed starts in the ensemble mean, ±0.5° per joint, ±0.01 m/s (CLI --ensemble M)'),
     race: choice('Racing', 'opt-race', [['on', 'on'], ['off', 'off']], DEFAULT_ENSEMBLE.race ? 'on' : 'off',
       'Stop scoring a candidate once it cannot beat the incumbent; never changes which gaits are accepted by much, saves trials (CLI --no-race)'),
     require: choice('Require robust', 'opt-require', [['off', 'off'], ['on', 'best robust finalist']], 'off',
       'After the search, check the best distinct finalists in order and return the first robust one, or say none was (CLI --require robust)', false, true),
     // Never more Web Workers than the machine has cores (nor MAX_WORKERS): a link cannot start hundreds.
-    workers: num('Workers', 'opt-workers', Math.max(1, Math.min(cores, MAX_WORKERS) - 1), 1, Math.max(1, Math.min(cores, MAX_WORKERS)), 1,
+    workers: count('Workers', 'opt-workers', Math.max(1, Math.min(cores, MAX_WORKERS) - 1), 1, Math.max(1, Math.min(cores, MAX_WORKERS)), 1,
       'Web Workers for the search (at most the cores of this machine); the default leaves one core for the page'),
     delta: num('Delta at start', 'opt-delta', 0.5, 0.01, 1, 0.05, 'Step of the delta rules at trial 0, as a fraction of each range'),
     t0: num('Anneal T₀', 'opt-t0', 0.05, 0, 10, 0.01, 'Initial temperature, in score units'),
     schedule: choice('Schedule', 'opt-schedule', [['linear', 'linear'], ['geometric', 'geometric']], 'linear'),
     sigma: num('CMA-ES σ', 'opt-sigma', 0.2, 0.01, 1, 0.05, 'Initial step, fraction of each range'),
-    lambda: num('(1+λ) λ', 'opt-lambda', 4, 1, 64, 1),
+    lambda: count('(1+λ) λ', 'opt-lambda', 4, 1, 64, 1),
   } satisfies Record<string, Field>;
 }
 export type Fields = ReturnType<typeof makeFields>;
@@ -75,6 +80,7 @@ function read(f: Field): number {
   const v = Number(f.input.value);
   const { min, max } = f.input as HTMLInputElement;
   if (f.input.value.trim() === '' || !Number.isFinite(v)) throw new Error(`${f.label}: must be a number`);
+  if (f.whole && !Number.isInteger(v)) throw new Error(`${f.label}: must be a whole number (got ${v})`);
   if (min !== '' && v < Number(min)) throw new Error(`${f.label}: must be at least ${min} (got ${v})`);
   if (max !== '' && v > Number(max)) throw new Error(`${f.label}: must be at most ${max} (got ${v})`);
   return v;
@@ -82,7 +88,7 @@ function read(f: Field): number {
 
 /** The trial every candidate runs: the metric and the CLI's trial options. */
 function trialSettings(f: Fields, seed: number): TrialSettings {
-  const maxTurn = read(f.maxTurn), members = Math.round(read(f.members));
+  const maxTurn = read(f.maxTurn), members = read(f.members);
   return {
     duration: read(f.trialS), metric: f.metric.input.value as Metric, fallGuard: f.fall.input.value === 'on',
     ...(maxTurn > 0 ? { maxRootTurnDeg: maxTurn } : {}),
@@ -136,6 +142,7 @@ export function setFields(f: Fields, values: Record<string, unknown>): string[] 
     }
     const n = Number(text), { min, max } = field.input;
     if (text.trim() === '' || !Number.isFinite(n)) bad.push(`${field.label}: must be a number (got "${text.slice(0, 40)}")`);
+    else if (field.whole && !Number.isInteger(n)) bad.push(`${field.label}: must be a whole number (got ${n})`);
     else if (field.input.id === 'opt-workers' && n > Number(max)) {
       // Workers never change results, so too many is clamped (with a note), not refused.
       field.input.value = max;
