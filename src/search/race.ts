@@ -50,17 +50,17 @@ export function raceOrder(members: number): number[] {
 }
 
 /**
- * How many members are requested at a time, in read order (sizes summing to M). 'pooled': with one
- * worker, one at a time (nothing runs past the member where the bound stops); with W ≥ 2, the dt
+ * How many members are requested at a time, in read order (sizes summing to M). With one worker,
+ * one at a time under either rule (nothing runs past the member where the bound stops). 'pooled' with W ≥ 2: the dt
  * members one at a time (cheap, and a drop after any of them saves the rest), then the dt/2.5 ones
  * W at a time: a candidate that gets that far is usually scored in full (a close call or an
  * acceptance), and running its costly fine members side by side keeps the workers on it instead of
- * on speculation that an acceptance discards. 'paired': two at a time (its first check needs two).
+ * on speculation that an acceptance discards. 'paired' with W ≥ 2: two at a time (its first check needs two).
  * A member run past the one where the bound stopped is not read and not counted.
  */
 export function raceBatches(rule: RaceRule, members: number, workers = 1): number[] {
+  if (workers <= 1) return new Array<number>(members).fill(1);
   if (rule === 'pooled') {
-    if (workers <= 1) return new Array<number>(members).fill(1);
     const out = new Array<number>(Math.ceil(members / 2)).fill(1);
     for (let left = Math.floor(members / 2); left > 0; left -= workers) out.push(Math.min(workers, left));
     return out;

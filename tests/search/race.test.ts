@@ -18,7 +18,8 @@ describe('racing rounds and bound', () => {
   });
 
   it("requests members two at a time ('paired'), or the first two dt members singly and then pairs ('pooled')", () => {
-    expect(raceBatches('paired', 4)).toEqual([2, 2]);
+    expect(raceBatches('paired', 4)).toEqual([1, 1, 1, 1]);
+    expect(raceBatches('paired', 4, 2)).toEqual([2, 2]);
     expect(raceBatches('pooled', 4)).toEqual([1, 1, 1, 1]); // one worker: nothing runs past a drop
     expect(raceBatches('pooled', 4, 2)).toEqual([1, 1, 2]);
     expect(raceBatches('pooled', 5, 2)).toEqual([1, 1, 1, 2]); // the dt members 0, 2, 4 one at a time, then 1 and 3
