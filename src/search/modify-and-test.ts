@@ -12,7 +12,7 @@
 //    trial launched from an incumbent (speculative or not) uses the same spread.
 import { combineMembers, type EvalResult } from './evaluation.ts';
 import type { Evaluator } from './evaluator.ts';
-import { addToSpread, cannotBeat, LEGACY_RACE_RULE, NO_SPREAD, pairedDifference, raceBatches, raceOrder, type RaceRule, type Spread } from './race.ts';
+import { addToSpread, cannotBeat, LEGACY_RACE_RULE, NO_SPREAD, leaderBatches, pairedDifference, raceBatches, raceOrder, type RaceRule, type Spread } from './race.ts';
 import { stream } from './rng.ts';
 import type { Space } from './space.ts';
 import { log } from '../sim/fmath.ts';
@@ -102,6 +102,7 @@ export async function modifyAndTest(ev: Evaluator, space: Space, start: Scored, 
   const order = racing ? raceOrder(shape.members) : [];
   const rule = shape.raceRule ?? LEGACY_RACE_RULE;
   const batches = racing ? (s.batches ?? raceBatches(rule, shape.members, ev.workers)) : [];
+  const leading = racing && !s.batches ? leaderBatches(rule, shape.members, ev.workers) : null;
   let current: Incumbent = { ...start, members: null, result: null, spread: NO_SPREAD };
   let spread = NO_SPREAD; // pooled over decided trials, in trial order
   const out = emptyRun(start);
@@ -122,8 +123,9 @@ export async function modifyAndTest(ev: Evaluator, space: Space, start: Scored, 
     if (!racing || !inc.members) return { r: (await ev.evaluate([x], { signal, priority }))[0], d: null };
     const seen: { member: number; r: EvalResult }[] = [];
     const d: number[] = [];
-    for (let b = 0, i = 0; b < batches.length; i += batches[b++]) {
-      const batch = order.slice(i, i + batches[b]);
+    let plan: readonly number[] = batches;
+    for (let b = 0, i = 0; b < plan.length; i += plan[b++]) {
+      const batch = order.slice(i, i + plan[b]);
       const rs = await ev.evaluate(batch.map((member) => ({ x, member })), { signal, priority });
       for (let j = 0; j < batch.length; j++) {
         seen.push({ member: batch[j], r: rs[j] });
@@ -134,6 +136,7 @@ export async function modifyAndTest(ev: Evaluator, space: Space, start: Scored, 
           return { r: combineMembers(seen.map((m) => m.r), shape.members), d };
         }
       }
+      if (b === 0 && leading && d.length === 1 && d[0] > margin) plan = leading; // likely an acceptance: the rest side by side
     }
     seen.sort((a, b) => a.member - b.member); // the full mean, summed in member order like every backend
     return { r: combineMembers(seen.map((m) => m.r), shape.members), d };

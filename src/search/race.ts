@@ -70,6 +70,21 @@ export function raceBatches(rule: RaceRule, members: number, workers = 1): numbe
   return out;
 }
 
+/**
+ * The batches of a candidate that leads the incumbent on its first member (d_1 > margin), or null
+ * to keep raceBatches: 'pooled' with W ≥ 2 requests the rest W at a time. Such a candidate is
+ * usually accepted (bounder, 200 trials: 19 of the 35 that led were accepted, and 25 of 28), and an
+ * acceptance is the serial part of a speculative climb: everything launched behind it is
+ * discarded, so its members are better run side by side than one at a time beside speculation.
+ * A decision on what is already read, so it changes what runs, never a result.
+ */
+export function leaderBatches(rule: RaceRule, members: number, workers = 1): number[] | null {
+  if (workers <= 1 || rule !== 'pooled' || members < 2) return null;
+  const out = [1];
+  for (let left = members - 1; left > 0; left -= workers) out.push(Math.min(workers, left));
+  return out;
+}
+
 export const Z95 = 1.6449;
 
 // One-sided 95 % quantiles of Student's t, df = 1 … 30; beyond, the Cornish–Fisher series in z.

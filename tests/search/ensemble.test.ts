@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { readFileSync } from 'node:fs';
 import { combineMembers, DEFAULT_ENSEMBLE, Evaluation, perturbStart, scoreOf, type EvalJob } from '../../src/search/evaluation.ts';
-import { createInlineEvaluator } from '../../src/search/evaluator.ts';
+import { createInlineEvaluator, type Evaluator } from '../../src/search/evaluator.ts';
 import { modifyAndTest, type ModifySettings } from '../../src/search/modify-and-test.ts';
 import { createNodePool } from '../../src/search/node-pool.ts';
 import { stream } from '../../src/search/rng.ts';
@@ -91,6 +91,23 @@ describe('speculative, raced modify-and-test', () => {
     expect(accepted).toBeGreaterThan(0);
     if (raceRule === 'pooled') expect(one).toBeGreaterThan(0); // … some on one member, with the pooled spread
   }, 240_000);
+
+  it("a candidate leading on its first member gets its other members side by side, and the climb is unchanged", async () => {
+    const inline = createInlineEvaluator(job);
+    const batches: number[][] = []; // members requested per call, as the two-worker climb asked for them
+    const two: Evaluator = { workers: 2, close: () => inline.close(), evaluate: (tasks, o) => {
+      batches.push(tasks.map((t) => (t instanceof Float64Array ? -1 : t.member)));
+      return inline.evaluate(tasks, o);
+    } };
+    const s = settings({ trials: 30, lookahead: 1, objective: { members: 4, race: true, raceRule: 'pooled' } });
+    const ref = await modifyAndTest(createInlineEvaluator(job), space, { x: points[0], score: 0 }, s, 5, 0);
+    const r = await modifyAndTest(two, space, { x: points[0], score: 0 }, s, 5, 0);
+    expect(r.history).toEqual(ref.history);
+    expect(r.steps).toBe(ref.steps);
+    // raceBatches('pooled', 4, 2) is [1, 1, 2]: members 2 and 1 together only after a lead on member 0.
+    expect(batches.some((b) => b.length === 2 && b[0] === 2 && b[1] === 1)).toBe(true);
+    expect(batches.some((b) => b.length === 1 && b[0] === 2)).toBe(true); // … and singly after no lead
+  });
 
   it("'pooled' racing with any lookahead equals the sequential climb (the spread a trial reads is frozen at its incumbent's acceptance)", async () => {
     const ev = createInlineEvaluator(job);

@@ -3,7 +3,7 @@ import { readFileSync } from 'node:fs';
 import { DEFAULT_ENSEMBLE, type EvalJob } from '../../src/search/evaluation.ts';
 import { createInlineEvaluator } from '../../src/search/evaluator.ts';
 import { generateAndTest } from '../../src/search/generate-and-test.ts';
-import { addToSpread, cannotBeat, membersRun, MIN_POOLED_DF, raceBatches, NO_SPREAD, predictiveBound, racedMembers, raceOrder, replayRace, t95, upperBound, Z95, type RaceRule, type ScoredCandidate } from '../../src/search/race.ts';
+import { addToSpread, cannotBeat, leaderBatches, membersRun, MIN_POOLED_DF, raceBatches, NO_SPREAD, predictiveBound, racedMembers, raceOrder, replayRace, t95, upperBound, Z95, type RaceRule, type ScoredCandidate } from '../../src/search/race.ts';
 import { stream } from '../../src/search/rng.ts';
 import { makeSpace } from '../../src/search/space.ts';
 import { accept, propose } from '../../src/search/step-rules.ts';
@@ -27,6 +27,12 @@ describe('racing rounds and bound', () => {
     expect(raceBatches('pooled', 8, 3)).toEqual([1, 1, 1, 1, 3, 1]);
     for (const m of [1, 2, 3, 8, 256]) for (const r of ['paired', 'pooled'] as const) for (const w of [1, 2, 8])
       expect(raceBatches(r, m, w).reduce((a, b) => a + b, 0)).toBe(m);
+    // A candidate leading on its first member: the rest W at a time ('pooled', W ≥ 2 only).
+    expect(leaderBatches('pooled', 5, 2)).toEqual([1, 2, 2]);
+    expect(leaderBatches('pooled', 8, 3)).toEqual([1, 3, 3, 1]);
+    expect(leaderBatches('pooled', 5, 1)).toBeNull();
+    expect(leaderBatches('paired', 5, 2)).toBeNull();
+    for (const m of [2, 3, 8, 256]) for (const w of [2, 3, 8]) expect(leaderBatches('pooled', m, w)!.reduce((a, b) => a + b, 0)).toBe(m);
     expect([1, 2, 3, 4].map((read) => membersRun(read, [1, 1, 2]))).toEqual([1, 2, 4, 4]); // a stop after the third pays the fourth
     expect([2, 3, 4].map((read) => membersRun(read, [2, 2]))).toEqual([2, 4, 4]);
   });
