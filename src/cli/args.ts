@@ -116,3 +116,9 @@ export function workersFlag(text: string, cores = coreCount()): number {
   if (x > cores) throw new UserError(`--workers: ${x} is more than this machine's ${cores} core${cores === 1 ? '' : 's'}; use 0–${cores}`);
   return x;
 }
+
+/** A flag's value from a fixed list, or a UserError naming the flag and the choices. */
+export function oneOf<T extends string>(flag: string, text: string, options: readonly T[]): T {
+  if (!(options as readonly string[]).includes(text)) throw new UserError(`--${flag}: must be one of ${options.join(', ')} (got "${text}")`);
+  return text as T;
+}

@@ -17,7 +17,7 @@ import { createNodePool } from '../search/node-pool.ts';
 import { defaultSettings, synthesise, type SynthSettings } from '../search/synth.ts';
 import type { Transitions } from '../search/space.ts';
 import { csvRow } from '../formats/csv.ts';
-import { parseFlags, positiveInteger, workersFlag } from './args.ts';
+import { oneOf, parseFlags, positiveInteger, workersFlag } from './args.ts';
 import { UserError } from './errors.ts';
 import { probeWritable, writeFileSafe, writeFilesSafe } from './safe-write.ts';
 import { shippedCreaturePath } from './shipped.ts';
@@ -26,10 +26,12 @@ import { loadCreature } from './simulate.ts';
 import { trustReport } from './trust.ts';
 
 export const TRANSITIONS_USAGE = `usage: windup experiment transitions [--creatures luxo,bounder,cheetah] [--seeds N] [--first-seed S]
-         [--random N] [--trials N] [--ensemble M] [--members M] [--cycles N] [--workers W] [--out FILE.json] [--csv FILE.csv]
+         [--random N] [--trials N] [--objective ensemble|periodic] [--ensemble M] [--members M] [--cycles N] [--workers W]
+         [--out FILE.json] [--csv FILE.csv]
 For each creature (public/creatures/NAME.json) and seed S…S+N−1: \`windup synth --timing durations\` with timed and
 with event transitions (same seed and budget, synth's ensemble objective over --ensemble M starts), then each
-result's trust verdict (--members M perturbed starts, N cycles). Per creature and mode: the fraction robust by issue 8 item 3 (period 1, λ < 0,
+result's trust verdict (--members M perturbed starts, N cycles); --objective periodic weights each member's distance by how well
+its last three control cycles repeat (synth's --objective periodic). Per creature and mode: the fraction robust by issue 8 item 3 (period 1, λ < 0,
 ensemble mean at dt/4 within 5 % of dt), the period-1 and λ < 0 counts, the verdicts, and the speeds.
 Defaults: all three creatures, 10 seeds from 1, random 100, trials 500 (synth's), ensemble ${DEFAULT_ENSEMBLE.members} (synth's), members 16, cycles 120,
 one worker per core; nothing is written without --out or --csv. Limits: seeds ≤ 50, random ≤ 2000, trials ≤ 5000,
@@ -56,7 +58,7 @@ export interface GaitReport {
 export async function transitionsCommand(argv: readonly string[]): Promise<string> {
   const f = parseFlags(argv, {
     creatures: { value: 'A,B' }, seeds: { value: 'N' }, 'first-seed': { value: 'S' }, random: { value: 'N' }, trials: { value: 'N' },
-    ensemble: { value: 'M' }, members: { value: 'M' }, cycles: { value: 'N' }, workers: { value: 'W' }, out: { value: 'FILE' }, csv: { value: 'FILE' },
+    objective: { value: 'ensemble|periodic' }, ensemble: { value: 'M' }, members: { value: 'M' }, cycles: { value: 'N' }, workers: { value: 'W' }, out: { value: 'FILE' }, csv: { value: 'FILE' },
   });
   const names = (f.creatures ?? 'luxo,bounder,cheetah').split(',').map((s) => s.trim()).filter(Boolean);
   const creatures = names.map((n) => {
@@ -74,12 +76,13 @@ export async function transitionsCommand(argv: readonly string[]): Promise<strin
   const members = bounded('members', f.members, 16, 256), cycles = bounded('cycles', f.cycles, 120, 2000);
   const ensemble = bounded('ensemble', f.ensemble, DEFAULT_ENSEMBLE.members, MAX_MEMBERS);
   if (cycles < 2) throw new UserError('--cycles: must be ≥ 2');
+  const periodic = f.objective ? oneOf('objective', f.objective, ['ensemble', 'periodic'] as const) === 'periodic' : false;
   const workers = f.workers ? workersFlag(f.workers) : null;
 
   for (const file of [f.out, f.csv]) if (file) probeWritable(file);
   const gaits = creatures.length * seeds * 2;
   process.stderr.write(`experiment transitions: ${creatures.length} creatures × ${seeds} seeds × 2 = ${gaits} gaits, `
-    + `each synth ${random} random + ${trials} modify-and-test candidates (ensemble objective, M = ${ensemble}, racing), `
+    + `each synth ${random} random + ${trials} modify-and-test candidates (${periodic ? 'periodic' : 'ensemble'} objective, M = ${ensemble}, racing), `
     + `then a verdict of ${members} members × 3 steps and ${cycles} cycles\n`);
 
   const t0 = performance.now();
@@ -87,7 +90,7 @@ export async function transitionsCommand(argv: readonly string[]): Promise<strin
   for (const creature of creatures) {
     for (let seed = firstSeed; seed < firstSeed + seeds; seed++) {
       for (const transitions of ['timed', 'events'] as const) {
-        const rep = await one(creature, seed, transitions, { random, trials, ensemble, members, cycles, workers });
+        const rep = await one(creature, seed, transitions, { random, trials, ensemble, periodic, members, cycles, workers });
         reports.push(rep);
         const { gait: _g, ...brief } = rep;
         process.stderr.write(`${terminalSafeJson(JSON.stringify(brief))}\n`);
@@ -98,7 +101,8 @@ export async function transitionsCommand(argv: readonly string[]): Promise<strin
   }
   const seconds = (performance.now() - t0) / 1000;
   const summary = summarise(reports);
-  const budget = { seeds, firstSeed, random, trials, ensemble, members, cycles, objective: `ensemble of ${ensemble} (synth's objective)` };
+  const budget = { seeds, firstSeed, random, trials, ensemble, members, cycles,
+    objective: periodic ? `periodic, ensemble of ${ensemble} (synth's --objective periodic)` : `ensemble of ${ensemble} (synth's objective)` };
   const outputs = [];
   if (f.out) outputs.push({ path: f.out, data: JSON.stringify({ ...budget, seconds: +seconds.toFixed(1), summary, gaits: reports }, null, 2) + '\n' });
   if (f.csv) outputs.push({ path: f.csv, data: toCsv(reports) });
@@ -108,10 +112,10 @@ export async function transitionsCommand(argv: readonly string[]): Promise<strin
 
 /** One `windup synth --seed S --timing durations --transitions T` and its verdict. */
 async function one(creature: CreatureFile, seed: number, transitions: Transitions,
-  o: { random: number; trials: number; ensemble: number; members: number; cycles: number; workers: number | null }): Promise<GaitReport> {
+  o: { random: number; trials: number; ensemble: number; periodic: boolean; members: number; cycles: number; workers: number | null }): Promise<GaitReport> {
   const base = defaultSettings(creature, { seed, random: o.random, trials: o.trials });
   const s: SynthSettings = { ...base, space: { ...base.space, timing: 'durations', transitions },
-    trial: { ...base.trial, ensemble: { ...base.trial.ensemble!, members: o.ensemble } } };
+    trial: { ...base.trial, ensemble: { ...base.trial.ensemble!, members: o.ensemble }, ...(o.periodic ? { periodic: true } : {}) } };
   const job = { creature, space: s.space, trial: s.trial };
   const { ev, tally } = tallied(o.workers === 0 ? createInlineEvaluator(job) : createNodePool(job, o.workers ? { workers: o.workers } : {}));
   const t = performance.now();

@@ -10,7 +10,7 @@ import { DEFAULT_ENSEMBLE, MAX_MEMBERS } from '../search/evaluation.ts';
 import { defaultSettings, NoRobustGaitError, STRATEGIES, synthesise, type Strategy, type SynthResult, type SynthSettings } from '../search/synth.ts';
 import { MAX_CLI_RUNS, MAX_CLI_TRIALS, MAX_DT, MAX_DURATION, MAX_POSES, MAX_SEED, MAX_TRIAL_SECONDS, MAX_TRIAL_STEPS, MIN_DT, MIN_DURATION } from '../limits.ts';
 import { MAX_SECTION_SECONDS } from '../analysis/trust.ts';
-import { checkTrialSteps, dtFlag, integerIn, parseFlags, poseDurationFlag, positiveNumber, trialSecondsFlag, workersFlag } from './args.ts';
+import { checkTrialSteps, dtFlag, integerIn, oneOf, parseFlags, poseDurationFlag, positiveNumber, trialSecondsFlag, workersFlag } from './args.ts';
 import { UserError } from './errors.ts';
 import { allFailedError, tallied } from './failure-count.ts';
 import { probeWritable, writeFileSafe } from './safe-write.ts';
@@ -26,15 +26,16 @@ export const SYNTH_USAGE = `usage: windup synth --creature FILE [--seed N] [--ra
          [--restarts R] [--poses N] [--duration-per-pose S] [--timing fixed|period|durations] [--interpolation hold|linear]
          [--transitions timed|events]
          [--metric distance|distance-per-effort] [--fall-guard on|off] [--max-turn DEG]
-         [--objective ensemble|single] [--ensemble M] [--race on|off] [--robust N (= --ensemble N)]
+         [--objective ensemble|periodic|single] [--ensemble M] [--race on|off] [--robust N (= --ensemble N)]
          [--trial-duration S] [--dt S] [--require robust] [--workers W] [--out GAIT]
 Defaults: seed 1, random 100, keep 5, trials 500, strategy random-delta, changes 1, delta 0.5 (of each range),
 t0 0.05 (score units), sigma 0.2, lambda 4, restarts 1, poses 4 (Luxo 3), duration-per-pose 0.08 s (Luxo 0.12),
 timing fixed, hold, transitions timed (events: each state may also end on a foot's touchdown or lift-off,
 the durations being timeouts; docs/events.md), metric distance, fall guard off, objective ensemble (the mean over
 M = ${DEFAULT_ENSEMBLE.members} perturbed starts, odd ones at dt/${DEFAULT_ENSEMBLE.dtDivisor}; M ≤ ${MAX_MEMBERS}), race on, trial 4 s, the creature's dt,
-one worker per core. --objective single is the paper's one nominal trial. The result carries its trust verdict
-(robust, knife-edge, chaotic or fell: docs/analysis.md); --require robust returns the best robust gait among the
+one worker per core. --objective single is the paper's one nominal trial; --objective periodic is the ensemble with each
+member's distance weighted by how well its last three control cycles repeat (docs/synthesis.md). The result carries its
+trust verdict (robust, knife-edge, chaotic or fell: docs/analysis.md); --require robust returns the best robust gait among the
 best 8 distinct finalists, or exits 2 if none is. The gait is written only with --out (checked before the search).
 Limits: --dt in [${MIN_DT}, ${MAX_DT}] s, --duration-per-pose in [${MIN_DURATION}, ${MAX_DURATION}] s and ≥ dt, --trial-duration ≤ ${MAX_TRIAL_SECONDS} s
 and ≤ ${MAX_TRIAL_STEPS} steps at dt/4 (the verdict's finest step), --random and --trials ≤ ${MAX_CLI_TRIALS}, --poses ≤ ${MAX_POSES},
@@ -52,13 +53,8 @@ const FLAGS = {
   transitions: { value: 'timed|events' },
   metric: { value: 'distance|distance-per-effort' }, 'fall-guard': { value: 'on|off' }, 'max-turn': { value: 'DEG' },
   shard: { value: 'I/N' }, shards: { value: 'N' }, 'shard-format': { value: 'json|json.gz' },
-  robust: { value: 'N' }, objective: { value: 'ensemble|single' }, ensemble: { value: 'M' }, race: { value: 'on|off' }, 'trial-duration': { value: 'S' }, dt: { value: 'S' }, workers: { value: 'W' }, out: { value: 'GAIT' }, require: { value: 'robust' },
+  robust: { value: 'N' }, objective: { value: 'ensemble|periodic|single' }, ensemble: { value: 'M' }, race: { value: 'on|off' }, 'trial-duration': { value: 'S' }, dt: { value: 'S' }, workers: { value: 'W' }, out: { value: 'GAIT' }, require: { value: 'robust' },
 };
-
-function oneOf<T extends string>(flag: string, text: string, options: readonly T[]): T {
-  if (!(options as readonly string[]).includes(text)) throw new UserError(`--${flag}: must be one of ${options.join(', ')} (got "${text}")`);
-  return text as T;
-}
 
 function integer(flag: string, text: string, min: number, max: number): number {
   const x = /^[+-]?\d+$/.test(text.trim()) ? Number(text) : NaN;
@@ -111,7 +107,7 @@ export function parseSynthFlags(argv: readonly string[]): { creature: CreatureFi
 /** --objective, --ensemble M (or its old name --robust N), --race: the objective, seeded by --seed. */
 function parseObjective(f: Record<string, string>, s: SynthSettings): void {
   if (f.robust && f.ensemble) throw new UserError('--robust: is the old name of --ensemble; give one of them');
-  const objective = f.objective ? oneOf('objective', f.objective, ['ensemble', 'single'] as const) : 'ensemble';
+  const objective = f.objective ? oneOf('objective', f.objective, ['ensemble', 'periodic', 'single'] as const) : 'ensemble';
   const flag = f.ensemble ? 'ensemble' : 'robust';
   const text = f.ensemble ?? f.robust;
   const members = text === undefined ? DEFAULT_ENSEMBLE.members : integer(flag, text, 1, MAX_MEMBERS);
@@ -123,6 +119,7 @@ function parseObjective(f: Record<string, string>, s: SynthSettings): void {
   }
   const race = f.race ? oneOf('race', f.race, ['on', 'off'] as const) === 'on' : DEFAULT_ENSEMBLE.race;
   s.trial.ensemble = { ...DEFAULT_ENSEMBLE, members, race, seed: s.seed };
+  if (objective === 'periodic') s.trial.periodic = true;
 }
 
 /** Before any work: a pose longer than one step, and the longest runs within MAX_TRIAL_STEPS: the

@@ -4,6 +4,7 @@
 import type { CreatureFile } from '../formats/types.ts';
 import { compile, controllerFromDegrees, createState, runTrial, type Model, type State, type TrialResult } from '../sim/index.ts';
 import type { RaceRule } from './race.ts';
+import { CycleTail, FLIP_DEG, periodicScore } from './periodic-objective.ts';
 import { stream, uniform } from './rng.ts';
 import { decode, makeSpace, type Space, type SpaceSpec } from './space.ts';
 
@@ -42,6 +43,7 @@ export interface TrialSettings {
   fallGuard: boolean; // fail when a fragile link touches the ground
   maxRootTurnDeg?: number; // fail when the root turns further than this
   ensemble?: EnsembleSettings; // the ensemble objective; absent: the paper's single nominal trial
+  periodic?: boolean; // the periodic objective: each trial's score weighted by how well its last cycles repeat (periodic-objective.ts); default off
   robust?: RobustStarts; // legacy (`--robust N`): the mean over N perturbed starts, all at dt; ignored with `ensemble`
 }
 
@@ -83,23 +85,37 @@ export class Evaluation {
   readonly model: Model;
   readonly space: Space;
   private readonly state: State;
+  private readonly tail: CycleTail | null; // the periodic objective's section samples
 
   constructor(readonly job: EvalJob) {
     this.model = compile(job.creature);
     this.space = makeSpace(this.model, job.space);
     this.state = createState(this.model);
+    this.tail = job.trial.periodic ? new CycleTail(this.model) : null;
   }
 
   /** The trial of x from the nominal start, or from perturbed start `start` (0-based). */
   trial(x: ArrayLike<number>, start: number | null = null, dt?: number): TrialResult {
-    const { posesDeg, durations, events } = decode(this.space, x);
+    const robust = this.job.trial.robust;
+    return this.run(x, dt ?? this.job.trial.dt, start === null || !robust ? undefined : (s) => perturbStart(this.model, s, robust, start));
+  }
+
+  private run(x: ArrayLike<number>, dt: number | undefined, onStart: ((s: State) => void) | undefined): TrialResult {
+    const { posesDeg, durations, events } = decode(this.space, x); // events too: an event-driven member is not its timed twin
     const ctrl = controllerFromDegrees(this.model, posesDeg, durations, this.job.space.interpolation === 'linear', events);
     const t = this.job.trial;
-    const robust = t.robust;
+    this.tail?.reset();
+    // The periodic objective fails a flip (a creature lying on its back repeats too), as --max-turn 90 would.
+    const maxRootTurnDeg = this.tail ? Math.min(t.maxRootTurnDeg ?? FLIP_DEG, FLIP_DEG) : t.maxRootTurnDeg;
     return runTrial(this.model, ctrl, {
-      duration: t.duration, dt: dt ?? t.dt, state: this.state, fallGuard: t.fallGuard, maxRootTurnDeg: t.maxRootTurnDeg,
-      onStart: start === null || !robust ? undefined : (s) => perturbStart(this.model, s, robust, start),
+      duration: t.duration, dt, state: this.state, fallGuard: t.fallGuard, maxRootTurnDeg, onStart, onCycle: this.tail?.record,
     });
+  }
+
+  private result(r: TrialResult): EvalResult {
+    const out = toResult(r, this.job.trial.metric);
+    if (this.tail) out.score = periodicScore(out.score, this.tail.mismatch());
+    return out;
   }
 
   /** Member k of the objective, one trial (see EnsembleSettings). */
@@ -108,10 +124,10 @@ export class Evaluation {
     if (t.ensemble) {
       const e = t.ensemble;
       const dt = t.dt ?? this.model.dt;
-      return toResult(this.perturbedTrial(x, e, k, k % 2 === 0 ? dt : dt / e.dtDivisor), t.metric);
+      return this.result(this.run(x, k % 2 === 0 ? dt : dt / e.dtDivisor, (s) => perturbStart(this.model, s, e, k)));
     }
-    if (t.robust && t.robust.starts > 1) return toResult(this.trial(x, k), t.metric);
-    return toResult(this.trial(x), t.metric);
+    if (t.robust && t.robust.starts > 1) return this.result(this.trial(x, k));
+    return this.result(this.trial(x));
   }
 
   evaluate(x: ArrayLike<number>): EvalResult {
@@ -119,16 +135,6 @@ export class Evaluation {
     const rs: EvalResult[] = [];
     for (let k = 0; k < n; k++) rs.push(this.member(x, k));
     return combineMembers(rs, n);
-  }
-
-  private perturbedTrial(x: ArrayLike<number>, p: Omit<RobustStarts, 'starts'>, k: number, dt: number): TrialResult {
-    const { posesDeg, durations, events } = decode(this.space, x); // events too: an event-driven member is not its timed twin
-    const ctrl = controllerFromDegrees(this.model, posesDeg, durations, this.job.space.interpolation === 'linear', events);
-    const t = this.job.trial;
-    return runTrial(this.model, ctrl, {
-      duration: t.duration, dt, state: this.state, fallGuard: t.fallGuard, maxRootTurnDeg: t.maxRootTurnDeg,
-      onStart: (s) => perturbStart(this.model, s, p, k),
-    });
   }
 }
 

@@ -30,6 +30,8 @@ export interface TrialOptions {
   maxRootTurnDeg?: number;
   /** Called once after the reset, before the first step: to perturb the start (robustness checks). */
   onStart?: (s: State) => void;
+  /** Called after each step in which the pose graph wrapped back to state 0: a Poincaré sample (q, q̇ as integrated; kinematics not updated). */
+  onCycle?: (s: State) => void;
 }
 
 export interface TrialResult {
@@ -57,6 +59,7 @@ export function runTrial(model: Model, ctrl: Controller | null, options: TrialOp
   const every = Math.max(1, Math.floor(options.traceEvery ?? 10));
   const maxE = (options.maxSpecificEnergy ?? 200) * model.totalMass;
   const onSample = options.onSample;
+  const onCycle = options.onCycle;
   const s = options.state ?? createState(model);
   resetState(model, s);
   options.onStart?.(s);
@@ -74,6 +77,7 @@ export function runTrial(model: Model, ctrl: Controller | null, options: TrialOp
   const x0 = com[0];
   let lastX = x0;
   let reason: string | null = null;
+  let cycles = s.ctrlCycles;
 
   for (let k = 0; k < nSteps; k++) {
     forward(model, s, ctrl, dt);
@@ -94,6 +98,10 @@ export function runTrial(model: Model, ctrl: Controller | null, options: TrialOp
       break;
     }
     integrate(model, s, ctrl, dt);
+    if (onCycle !== undefined && s.ctrlCycles !== cycles) {
+      cycles = s.ctrlCycles;
+      onCycle(s);
+    }
     if (((k + 1) & (CHECK_EVERY - 1)) === 0 || k + 1 === nSteps) { // powers of two: a mask, not a division
       reason = checkFinite(model, s);
       if (!reason && (((k + 1) & (ENERGY_EVERY - 1)) === 0 || k + 1 === nSteps)) {
