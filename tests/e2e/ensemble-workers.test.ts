@@ -27,6 +27,24 @@ describe('ensemble members in Chromium', () => {
     expect(key(web)).toEqual(key(inline));
     expect(key(threads)).toEqual(key(inline));
   }, 120_000);
+
+  it('the periodic objective gives the same weighted scores in Web Workers, worker_threads and this thread', async () => {
+    const creature = JSON.parse(readFileSync('public/creatures/luxo.json', 'utf8'));
+    const job: EvalJob = { creature, space: { nState: 3, interpolation: 'hold', duration: 0.12, timing: 'fixed' },
+      trial: { duration: 1.5, metric: 'distance', fallGuard: false, ensemble: { ...DEFAULT_ENSEMBLE, seed: 2 }, periodic: true } };
+    const space = makeSpace(compile(creature), job.space);
+    const points = Array.from({ length: 4 }, (_, i) => Array.from(randomPoint(space, stream(6, 'random', i))));
+    const { inline, threads, web, pageErrors } = await evaluateThreeWays(env.browser(), env.url(), job, points);
+    expect(pageErrors).toEqual([]);
+    const plain = createInlineEvaluator({ ...job, trial: { ...job.trial, periodic: undefined } });
+    const unweighted = await plain.evaluate(points.map((p) => Float64Array.from(p)));
+    // The weight is at most 1: no member scores more than without it (a flip fails it outright).
+    for (let i = 0; i < points.length; i++) for (let k = 0; k < DEFAULT_ENSEMBLE.members; k++)
+      expect(inline[i].memberScores![k]).toBeLessThanOrEqual(Math.max(0, unweighted[i].memberScores![k]));
+    const key = (rs: typeof inline) => rs.map((r) => [r.score, r.standardError, r.memberScores, r.steps]);
+    expect(key(web)).toEqual(key(inline));
+    expect(key(threads)).toEqual(key(inline));
+  }, 120_000);
 });
 
 describe('a raced climb in Chromium', () => {

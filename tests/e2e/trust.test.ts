@@ -99,6 +99,27 @@ describe('trust verdicts in Chromium', () => {
     }
   }, 300_000);
 
+  it('offers the periodic objective (CLI --objective periodic) and says what the best is the mean of', async () => {
+    const app = await openApp(env.browser(), env.url());
+    try {
+      const { page } = app;
+      await page.locator('#opt-random').fill('6');
+      await page.locator('#opt-keep').fill('2');
+      await page.locator('#opt-trials').fill('6');
+      await page.locator('details summary').first().click();
+      await page.locator('#opt-objective').selectOption('periodic');
+      await page.getByTestId('optimise-start').click();
+      await untilStatus(page, /^done/);
+      expect(await page.getByTestId('optimise-status').textContent()).toMatch(new RegExp(`best -?\\d+\\.\\d{3} m \\(periodic mean of ${DEFAULT_ENSEMBLE.members}\\)`));
+      await page.reload();
+      await page.waitForFunction(() => window.windupApp !== undefined);
+      expect(await page.locator('#opt-objective').inputValue()).toBe('periodic'); // autosaved with the other settings
+      expect(app.problems).toEqual([]);
+    } finally {
+      await app.close();
+    }
+  }, 240_000);
+
   it('the ensemble settings round-trip through a share link; out-of-range values are refused by name', async () => {
     const app = await openApp(env.browser(), env.url());
     try {

@@ -199,7 +199,7 @@ class OptimisePanel {
     };
     const members = memberCount(s.trial);
     const status = (this.status = new RunStatus(this.el, (fromEditor ? 1 : s.random) + s.restarts * s.trials, fromEditor ? 'modify-and-test' : 'random gaits',
-      unit, members > 1 ? ` (mean of ${members})` : '', gate, () => res.top?.score ?? null));
+      unit, members > 1 ? ` (${s.trial.periodic ? 'periodic ' : ''}mean of ${members})` : '', gate, () => res.top?.score ?? null));
     const run: Run = { s, sp, creature, res, ev: searchEvaluator(pool, s.trial, gate, scored), signal: me.abort.signal, status, unit, seen, bests: [] };
     this.setRunning(true);
     this.refresh();
