@@ -238,3 +238,10 @@ export async function waitForError(page: Page, re: RegExp): Promise<void> {
   await page.waitForFunction(([src, flags]) => new RegExp(src, flags).test(
     [...document.querySelectorAll('[data-testid="errors"], [data-testid="error-near"]')].map((e) => e.textContent ?? '').join('\n')), [re.source, re.flags], { timeout: WAIT });
 }
+
+/** Sets the Optimise form's budget: random gaits, modes kept, modify-and-test trials. */
+export async function searchBudget(page: Page, b: { random: number; keep: number; trials: number }): Promise<void> {
+  await page.locator('#opt-random').fill(String(b.random));
+  await page.locator('#opt-keep').fill(String(b.keep));
+  await page.locator('#opt-trials').fill(String(b.trials));
+}

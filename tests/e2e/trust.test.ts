@@ -9,7 +9,7 @@ import { assessTrust, trustSummary, VERDICTS, type TrustOptions } from '../../sr
 import type { CreatureFile, GaitFile } from '../../src/formats/types.ts';
 import { shareUrl } from '../../src/formats/share-link.ts';
 import { DEFAULT_ENSEMBLE } from '../../src/search/evaluation.ts';
-import { openApp, SCREENSHOTS } from './helpers.ts';
+import { openApp, SCREENSHOTS, searchBudget } from './helpers.ts';
 import { useServedApp } from './served-app.ts';
 
 const env = useServedApp();
@@ -68,9 +68,7 @@ describe('trust verdicts in Chromium', () => {
     const app = await openApp(env.browser(), env.url());
     try {
       const { page } = app;
-      await page.locator('#opt-random').fill('12');
-      await page.locator('#opt-keep').fill('3');
-      await page.locator('#opt-trials').fill('20');
+      await searchBudget(page, { random: 12, keep: 3, trials: 20 });
       expect(await page.locator('#opt-objective').inputValue()).toBe('ensemble'); // the CLI's default
       expect(Number(await page.locator('#opt-members').inputValue())).toBe(DEFAULT_ENSEMBLE.members);
       await page.getByTestId('optimise-start').click();
@@ -103,9 +101,7 @@ describe('trust verdicts in Chromium', () => {
     const app = await openApp(env.browser(), env.url());
     try {
       const { page } = app;
-      await page.locator('#opt-random').fill('6');
-      await page.locator('#opt-keep').fill('2');
-      await page.locator('#opt-trials').fill('6');
+      await searchBudget(page, { random: 6, keep: 2, trials: 6 });
       await page.locator('details summary').first().click();
       await page.locator('#opt-objective').selectOption('periodic');
       await page.getByTestId('optimise-start').click();
