@@ -6,6 +6,7 @@ import { costByMembers, ensembleCost, fig6Ensemble, gaitStandardErrors } from '.
 import { exportSpeed, loopPhase } from './export-speed.ts';
 import { shardSpeed } from './shard-speed.ts';
 import { raceReplay } from './race-replay.ts';
+import { workerScaling } from './worker-scaling.ts';
 
 const which = process.argv[2] ?? 'all';
 const out: Record<string, unknown> = { node: process.version, date: new Date().toISOString() };
@@ -25,6 +26,8 @@ if (which === 'race-replay') out.raceReplay = await raceReplay(); // not in 'all
 if (which === 'ensemble-se') out.ensemble = { standardErrorOfShippedGaits: gaitStandardErrors() };
 // What M costs in the search (docs/synthesis.md, Racing): not in 'all', 24 climbs.
 if (which === 'ensemble-m') out.ensembleCostByMembers = await costByMembers();
+// 1 → 2 workers for modify-and-test, batches before and after the leader rule (docs/benchmarks.md): not in 'all', 15 climbs × 3.
+if (which === 'workers') out.workerScaling = await workerScaling();
 if (which === 'all' || which === 'export') {
   out.exportSpeed = await exportSpeed();
   out.exportLoopPhase = loopPhase();

@@ -78,6 +78,9 @@ export class TaskPool<J, T, R> {
   private busy = 0;
   private lastChange = 0;
 
+  /** Every result a worker returns, whether or not its batch is still wanted (accounting only). */
+  protected resultSeen(_r: R): void {}
+
   private setBusy(delta: number): void {
     const now = performance.now();
     if (this.busy > 0) this.busySeconds += (this.busy * (now - this.lastChange)) / 1000;
@@ -144,7 +147,10 @@ export class TaskPool<J, T, R> {
         this.completed++;
         this.setBusy(-1);
       }
-      if (task && m.type === 'result' && m.id === task.id) task.done(m.result);
+      if (task && m.type === 'result' && m.id === task.id) {
+        this.resultSeen(m.result);
+        task.done(m.result);
+      }
       else if (task && m.type === 'error') task.done(this.failed(`error in the worker: ${m.message}`, task.x));
       else if (task) task.done(this.failed(`the worker answered task ${m.type === 'result' ? m.id : '?'} instead of ${task.id}`, task.x));
     }
@@ -280,8 +286,15 @@ function isMemberTask(x: unknown): x is MemberTask {
 
 /** The search's pool: points (split into their members, one trial per task) in, scores out. */
 export class WorkerPool extends TaskPool<EvalJob, MemberTask, EvalResult> implements Evaluator {
+  /** Steps simulated by the workers, discarded speculation included: against a run's own steps, the work thrown away. */
+  stepsRun = 0;
+
   constructor(private readonly evalJob: EvalJob, spawn: () => WorkerLike, workers: number, options: PoolOptions = {}) {
     super(evalJob, spawn, workers, failedResult, options);
+  }
+
+  protected override resultSeen(r: EvalResult): void {
+    this.stepsRun += r.steps;
   }
 
   evaluate(tasks: readonly EvalTask[], options: EvaluateOptions = {}): Promise<EvalResult[]> {

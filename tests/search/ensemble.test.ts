@@ -82,6 +82,10 @@ describe('speculative, raced modify-and-test', () => {
           expect(r.history).toEqual(inline.history);
           expect(r.steps).toBe(inline.steps);
           expect(r.best).toEqual(inline.best);
+          // The workers' own count: one worker runs exactly what is read (the start's scoring included),
+          // two run more (speculation an acceptance discards, members past a drop).
+          if (workers === 1) expect(pool.stepsRun).toBe(r.steps);
+          else expect(pool.stepsRun).toBeGreaterThan(r.steps);
         } finally {
           await pool.close();
         }
