@@ -9,6 +9,7 @@ import { createInlineEvaluator, type Evaluator } from '../src/search/evaluator.t
 import { experimentSettings, experimentSpec, runExperiment } from '../src/search/experiments.ts';
 import { generateAndTest } from '../src/search/generate-and-test.ts';
 import { modifyAndTest, type SearchRun } from '../src/search/modify-and-test.ts';
+import { climbSetup, climbStart } from './climb-start.ts';
 import { createNodePool } from '../src/search/node-pool.ts';
 import type { RaceRule } from '../src/search/race.ts';
 import { makeSpace } from '../src/search/space.ts';
@@ -154,13 +155,9 @@ export async function fig6Ensemble(runs = 1) {
 export async function costByMembers(names = ['bounder', 'cheetah', 'luxo'], seeds = [1, 2], trials = 200, ms = [4, 5, 6]) {
   const rows = [];
   for (const name of names) {
-    const c = parseCreatureText(readFileSync(pub(`creatures/${name}.json`), 'utf8'));
-    if (!c.ok) throw new Error(name);
-    const s = experimentSettings(c.value, 1, 1e-4);
-    const space = makeSpace(compile(c.value), s.space);
-    const single = { creature: c.value, space: s.space, trial: { ...s.trial, ensemble: undefined } };
+    const setup = climbSetup(name), { space, single } = setup;
     for (const seed of seeds) {
-      const start = (await generateAndTest(createInlineEvaluator(single), space, 12, 1, seed)).modes[0].x;
+      const start = await climbStart(setup, seed);
       const step = { rule: 'random-delta' as const, changes: 1, deltaStart: 0.5, trials };
       const one = await modifyAndTest(createInlineEvaluator(single), space, { x: start, score: -Infinity }, step, seed, 0);
       const byM: Record<string, unknown> = {};

@@ -5,29 +5,20 @@
 // workers running the raced climb speculatively (no latency, lowest trial first) for the 1 → 2
 // speed-up on free cores. `npm run bench -- race-replay` (bounder, cheetah, Luxo × seeds 1, 2: about
 // 12 M trial-steps each; slow on a loaded machine).
-import { readFileSync } from 'node:fs';
-import { parseCreatureText } from '../src/formats/index.ts';
 import { DEFAULT_ENSEMBLE } from '../src/search/evaluation.ts';
 import { createInlineEvaluator } from '../src/search/evaluator.ts';
-import { experimentSettings } from '../src/search/experiments.ts';
-import { generateAndTest } from '../src/search/generate-and-test.ts';
 import { modifyAndTest } from '../src/search/modify-and-test.ts';
 import { membersRun, raceBatches, raceOrder, replayRace, type RaceRule, type ScoredCandidate } from '../src/search/race.ts';
 import { stream } from '../src/search/rng.ts';
-import { makeSpace } from '../src/search/space.ts';
+import { climbSetup, climbStart } from './climb-start.ts';
 import { accept, propose } from '../src/search/step-rules.ts';
-import { compile } from '../src/sim/index.ts';
 
 const M = DEFAULT_ENSEMBLE.members;
 
 /** The full-evaluation climb and the single objective's steps (in trials) from the same start. */
 async function climbs(name: string, seed: number, trials: number) {
-  const c = parseCreatureText(readFileSync(new URL(`../public/creatures/${name}.json`, import.meta.url), 'utf8'));
-  if (!c.ok) throw new Error(name);
-  const s = experimentSettings(c.value, 1, 1e-4);
-  const space = makeSpace(compile(c.value), s.space);
-  const single = { creature: c.value, space: s.space, trial: { ...s.trial, ensemble: undefined } };
-  const start = (await generateAndTest(createInlineEvaluator(single), space, 12, 1, seed)).modes[0].x;
+  const setup = climbSetup(name), { space, single } = setup;
+  const start = await climbStart(setup, seed);
   const step = { rule: 'random-delta' as const, changes: 1, deltaStart: 0.5 };
   const one = await modifyAndTest(createInlineEvaluator(single), space, { x: start, score: -Infinity }, { ...step, trials }, seed, 0);
   const ev = createInlineEvaluator({ ...single, trial: { ...single.trial, ensemble: { ...DEFAULT_ENSEMBLE, seed: 1 } } });

@@ -7,27 +7,17 @@
 // drop included) over the steps one worker needed. Every run is checked bit-identical to the first.
 // `npm run bench -- workers` (bounder and cheetah seeds 1, 2 and Luxo seed 1, 200 trials, 3 rounds:
 // about 15 minutes on two free cores).
-import { readFileSync } from 'node:fs';
-import { parseCreatureText } from '../src/formats/index.ts';
 import { DEFAULT_ENSEMBLE } from '../src/search/evaluation.ts';
-import { createInlineEvaluator } from '../src/search/evaluator.ts';
-import { experimentSettings } from '../src/search/experiments.ts';
-import { generateAndTest } from '../src/search/generate-and-test.ts';
 import { modifyAndTest, type SearchRun } from '../src/search/modify-and-test.ts';
 import { createNodePool } from '../src/search/node-pool.ts';
 import { raceBatches } from '../src/search/race.ts';
-import { makeSpace } from '../src/search/space.ts';
-import { compile } from '../src/sim/index.ts';
+import { climbSetup, climbStart } from './climb-start.ts';
 
 const median = (v: number[]) => [...v].sort((a, b) => a - b)[v.length >> 1];
 
 async function scaling(name: string, seed: number, trials: number, rounds: number) {
-  const c = parseCreatureText(readFileSync(new URL(`../public/creatures/${name}.json`, import.meta.url), 'utf8'));
-  if (!c.ok) throw new Error(name);
-  const s = experimentSettings(c.value, 1, 1e-4);
-  const space = makeSpace(compile(c.value), s.space);
-  const single = { creature: c.value, space: s.space, trial: { ...s.trial, ensemble: undefined } };
-  const start = (await generateAndTest(createInlineEvaluator(single), space, 12, 1, seed)).modes[0].x;
+  const setup = climbSetup(name), { space, single } = setup;
+  const start = await climbStart(setup, seed);
   const job = { ...single, trial: { ...single.trial, ensemble: { ...DEFAULT_ENSEMBLE, seed: 1 } } };
   const M = DEFAULT_ENSEMBLE.members;
   const pools = { 1: createNodePool(job, { workers: 1 }), 2: createNodePool(job, { workers: 2 }) };
