@@ -13,7 +13,10 @@ import { createNodePool } from '../src/search/node-pool.ts';
 import { raceBatches } from '../src/search/race.ts';
 import { climbSetup, climbStart } from './climb-start.ts';
 
-const median = (v: number[]) => [...v].sort((a, b) => a - b)[v.length >> 1];
+const median = (v: number[]) => {
+  const s = [...v].sort((a, b) => a - b), h = s.length >> 1;
+  return s.length % 2 ? s[h] : +((s[h - 1] + s[h]) / 2).toFixed(3);
+};
 
 async function scaling(name: string, seed: number, trials: number, rounds: number) {
   const setup = climbSetup(name), { space, single } = setup;
