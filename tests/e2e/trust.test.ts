@@ -107,6 +107,7 @@ describe('trust verdicts in Chromium', () => {
       await page.getByTestId('optimise-start').click();
       await untilStatus(page, /^done/);
       expect(await page.getByTestId('optimise-status').textContent()).toMatch(new RegExp(`best -?\\d+\\.\\d{3} m \\(periodic mean of ${DEFAULT_ENSEMBLE.members}\\)`));
+      expect(await page.getByTestId('score-chart').textContent()).toContain('distance × repeat weight in a 4-s trial (m)'); // not a plain distance
       await page.reload();
       await page.waitForFunction(() => window.windupApp !== undefined);
       expect(await page.locator('#opt-objective').inputValue()).toBe('periodic'); // autosaved with the other settings

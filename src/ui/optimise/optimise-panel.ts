@@ -178,7 +178,8 @@ class OptimisePanel {
     if (!read) return;
     const { s } = read;
     const unit = s.trial.metric === 'distance' ? ' m' : '';
-    this.chart.setYLabel(s.trial.metric === 'distance' ? `distance in a ${s.trial.duration}-s trial (m)` : `distance / effort in a ${s.trial.duration}-s trial`);
+    const weighted = s.trial.periodic ? ' × repeat weight' : ''; // the periodic objective's score (synthesis.md)
+    this.chart.setYLabel(s.trial.metric === 'distance' ? `distance${weighted} in a ${s.trial.duration}-s trial (m)` : `distance / effort${weighted} in a ${s.trial.duration}-s trial`);
     this.chart.setFinal(null);
     const sp = makeSpace(compile(creature), s.space);
     const key = creatureKey(creature);
