@@ -1,8 +1,10 @@
 // Browser benchmark, run by hand (issue 8): modify-and-test with the ensemble objective and racing
 // in the app's Web Workers, 1 worker against 2, from the same start as Node's worker_threads run,
-// checking that the three climbs are bit-identical (scores, acceptances, steps). Prints the speed-up
-// and the share of the two workers' tasks that were speculation discarded. Figures only.
-//   npx tsx bench/browser-climb.ts [--creature bounder] [--seeds 1,2] [--trials 200]
+// checking that the climbs are bit-identical (scores, acceptances, steps). Prints the speed-up and
+// the share of the two workers' tasks that were speculation discarded, per round: one worker, two
+// with the fixed batches of the rule before the leader batches, two with the default batches,
+// interleaved so that a machine slowing down minute to minute slows all three alike. Figures only.
+//   npx tsx bench/browser-climb.ts [--creature bounder] [--seeds 1,2] [--trials 200] [--rounds 1]
 import { readFileSync } from 'node:fs';
 import os from 'node:os';
 import { parseCreatureText } from '../src/formats/index.ts';
@@ -12,6 +14,7 @@ import { experimentSettings } from '../src/search/experiments.ts';
 import { generateAndTest } from '../src/search/generate-and-test.ts';
 import { modifyAndTest, type ModifySettings } from '../src/search/modify-and-test.ts';
 import { createNodePool } from '../src/search/node-pool.ts';
+import { raceBatches } from '../src/search/race.ts';
 import { makeSpace } from '../src/search/space.ts';
 import { compile } from '../src/sim/index.ts';
 import { launchBrowser } from '../tests/e2e/browser.ts';
@@ -22,7 +25,8 @@ const arg = (name: string, fallback: string) => {
   return i >= 0 ? process.argv[i + 1] : fallback;
 };
 
-export async function browserClimb(name = arg('creature', 'bounder'), seeds = arg('seeds', '1,2').split(',').map(Number), trials = Number(arg('trials', '200'))) {
+export async function browserClimb(name = arg('creature', 'bounder'), seeds = arg('seeds', '1,2').split(',').map(Number), trials = Number(arg('trials', '200')),
+  rounds = Number(arg('rounds', '1'))) {
   const c = parseCreatureText(readFileSync(new URL(`../public/creatures/${name}.json`, import.meta.url), 'utf8'));
   if (!c.ok) throw new Error(name);
   const s = experimentSettings(c.value, 1, 1e-4);
@@ -43,16 +47,21 @@ export async function browserClimb(name = arg('creature', 'bounder'), seeds = ar
       const pool = createNodePool(job, { workers: 2 });
       const node = await modifyAndTest(pool, space, { x: start, score: -Infinity }, settings, seed, 0);
       await pool.close();
-      const inPage = (workers: number) => page.evaluate(([j, x, st, sd, w]) => window.windupTest!.climbInWorkers(j, x, st, sd, w),
-        [job, Array.from(start), settings, seed, workers] as const);
-      const one = await inPage(1);
-      const two = await inPage(2);
+      const inPage = (workers: number, st: Omit<ModifySettings, 'signal'> = settings) => page.evaluate(([j, x, st, sd, w]) => window.windupTest!.climbInWorkers(j, x, st, sd, w),
+        [job, Array.from(start), st, seed, workers] as const);
+      const fixed = { ...settings, batches: raceBatches('pooled', DEFAULT_ENSEMBLE.members, 2) };
       const nodeKey = JSON.stringify([node.best.score, node.steps, node.history.map((h) => [h.score, h.accepted, h.steps])]);
-      const key = (d: typeof one) => JSON.stringify([d.best, d.steps, d.history]);
-      rows.push({ creature: name, seed, trials, accepted: one.history.filter((h) => h[1]).length,
-        oneWorkerSeconds: +one.seconds.toFixed(2), twoWorkerSeconds: +two.seconds.toFixed(2), speedup1to2: +(one.seconds / two.seconds).toFixed(2),
-        discardedShareTwoWorkers: +(1 - one.tasks / two.tasks).toFixed(3),
-        bitIdentical: { oneAndTwoWorkers: key(one) === key(two), webAndNode: key(one) === nodeKey } });
+      for (let round = 0; round < rounds; round++) {
+        const one = await inPage(1);
+        const twoFixed = await inPage(2, fixed);
+        const two = await inPage(2);
+        const key = (d: typeof one) => JSON.stringify([d.best, d.steps, d.history]);
+        rows.push({ creature: name, seed, trials, round, accepted: one.history.filter((h) => h[1]).length,
+          oneWorkerSeconds: +one.seconds.toFixed(2), twoWorkerSeconds: +two.seconds.toFixed(2), speedup1to2: +(one.seconds / two.seconds).toFixed(2),
+          discardedShareTwoWorkers: +(1 - one.tasks / two.tasks).toFixed(3),
+          fixedBatches: { twoWorkerSeconds: +twoFixed.seconds.toFixed(2), speedup1to2: +(one.seconds / twoFixed.seconds).toFixed(2), discardedShareTwoWorkers: +(1 - one.tasks / twoFixed.tasks).toFixed(3) },
+          bitIdentical: { oneAndTwoWorkers: key(one) === key(two) && key(one) === key(twoFixed), webAndNode: key(one) === nodeKey } });
+      }
     }
   } finally {
     await browser.close();
