@@ -71,7 +71,7 @@ describe('windup synth', () => {
       [['--ensemble', '0'], '--ensemble: must be an integer ≥ 1'],
       [['--ensemble', '257'], '--ensemble: must be at most 256 (got 257)'],
       [['--robust', '300'], '--robust: must be at most 256 (got 300)'],
-      [['--objective', 'best'], '--objective: must be one of ensemble, single'],
+      [['--objective', 'best'], '--objective: must be one of ensemble, periodic, single'],
       [['--objective', 'single', '--ensemble', '4'], '--ensemble: needs --objective ensemble'],
       [['--objective', 'single', '--race', 'off'], '--race: needs --objective ensemble'],
       [['--robust', '4', '--ensemble', '4'], '--robust: is the old name of --ensemble; give one of them'],

@@ -56,7 +56,7 @@ export function makeFields(cores: number) {
     trialS: num('Trial length (s)', 'opt-trial-s', TRIAL_SECONDS, 0.1, 60, 0.5),
     fall: choice('Fall guard', 'opt-fall', [['off', 'off'], ['on', 'fail on a fall']], 'off', 'A trial fails when a fragile link touches the ground (CLI --fall-guard)'),
     maxTurn: num('Max turn (deg)', 'opt-max-turn', 0, 0, 3600, 5, 'A trial fails when the body turns further than this; 0 = no limit (CLI --max-turn)'),
-    objective: choice('Objective', 'opt-objective', [['ensemble', 'ensemble mean'], ['periodic', 'periodic (ensemble × repeats)'], ['single', 'single trial (paper)']], 'ensemble',
+    objective: choice('Objective', 'opt-objective', [['ensemble', 'ensemble mean'], ['periodic', 'periodic ensemble'], ['single', 'single trial (paper)']], 'ensemble',
       'Ensemble: each gait scores the mean over M perturbed starts, odd members at dt/2.5 (CLI default); periodic: the same, each distance weighted by how well the last three cycles repeat (CLI --objective periodic); single: one nominal trial (CLI --objective single)', false, true),
     members: count('Ensemble M', 'opt-members', DEFAULT_ENSEMBLE.members, 1, MAX_MEMBERS, 1, 'Perturbed starts in the ensemble mean, ±0.5° per joint, ±0.01 m/s (CLI --ensemble M)'),
     race: choice('Racing', 'opt-race', [['on', 'on'], ['off', 'off']], DEFAULT_ENSEMBLE.race ? 'on' : 'off',
