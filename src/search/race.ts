@@ -73,7 +73,8 @@ export function raceBatches(rule: RaceRule, members: number, workers = 1): numbe
 /**
  * The batches of a candidate that leads the incumbent on its first member (d_1 > margin), or null
  * to keep raceBatches: 'pooled' with W ≥ 2 requests the rest W at a time. Such a candidate is
- * usually accepted (bounder, 200 trials: 19 of the 35 that led were accepted, and 25 of 28), and an
+ * often accepted (bounder, 200 trials on the raced path: 16 of the 37 that led on seed 1, 26 of 29 on
+ * seed 2; docs/synthesis.md), and an
  * acceptance is the serial part of a speculative climb: everything launched behind it is
  * discarded, so its members are better run side by side than one at a time beside speculation.
  * A decision on what is already read, so it changes what runs, never a result.

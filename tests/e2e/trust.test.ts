@@ -107,7 +107,16 @@ describe('trust verdicts in Chromium', () => {
       await page.getByTestId('optimise-start').click();
       await untilStatus(page, /^done/);
       expect(await page.getByTestId('optimise-status').textContent()).toMatch(new RegExp(`best -?\\d+\\.\\d{3} m \\(periodic mean of ${DEFAULT_ENSEMBLE.members}\\)`));
-      expect(await page.getByTestId('score-chart').textContent()).toContain('distance × repeat weight in a 4-s trial (m)'); // not a plain distance
+      expect(await page.getByTestId('score-chart').textContent()).toContain('weighted distance, 4-s trial (m)'); // not a plain distance
+      // The label fits inside the chart (the first, longer one was cut at both ends at 1280 × 720).
+      const fit = await page.evaluate(() => {
+        const svg = document.querySelector('[data-testid="score-chart"]') as SVGSVGElement;
+        const t = [...svg.querySelectorAll('text')].find((e) => e.textContent!.startsWith('weighted distance'))!;
+        const a = t.getBoundingClientRect(), b = svg.getBoundingClientRect();
+        return { inside: a.top >= b.top - 0.5 && a.bottom <= b.bottom + 0.5, hint: t.querySelector('title')?.textContent ?? '' };
+      });
+      expect(fit.inside).toBe(true);
+      expect(fit.hint).toMatch(/repeat weight/);
       await page.reload();
       await page.waitForFunction(() => window.windupApp !== undefined);
       expect(await page.locator('#opt-objective').inputValue()).toBe('periodic'); // autosaved with the other settings

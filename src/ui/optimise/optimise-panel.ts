@@ -178,8 +178,11 @@ class OptimisePanel {
     if (!read) return;
     const { s } = read;
     const unit = s.trial.metric === 'distance' ? ' m' : '';
-    const weighted = s.trial.periodic ? ' × repeat weight' : ''; // the periodic objective's score (synthesis.md)
-    this.chart.setYLabel(s.trial.metric === 'distance' ? `distance${weighted} in a ${s.trial.duration}-s trial (m)` : `distance / effort${weighted} in a ${s.trial.duration}-s trial`);
+    // A periodic search scores distance × repeat weight (synthesis.md, The periodic objective).
+    const score = s.trial.metric === 'distance' ? 'distance' : 'distance / effort';
+    const label = s.trial.periodic ? `weighted ${score}, ${s.trial.duration}-s trial` : `${score} in a ${s.trial.duration}-s trial`;
+    this.chart.setYLabel(s.trial.metric === 'distance' ? `${label} (m)` : label,
+      s.trial.periodic ? `${score} × repeat weight (1 for a gait that repeats its last cycles, less the further it is from repeating)` : '');
     this.chart.setFinal(null);
     const sp = makeSpace(compile(creature), s.space);
     const key = creatureKey(creature);

@@ -27,6 +27,7 @@ export class ScoreChart {
   private runs: ChartRun[] = [];
   private pending = false;
   private runCount = 0;
+  private yHint = '';
 
   constructor(container: HTMLElement, private yLabel = 'distance in a 4-s trial (m)') {
     this.svg = document.createElementNS('http://www.w3.org/2000/svg', 'svg');
@@ -65,8 +66,9 @@ export class ScoreChart {
 
   private final: { score: number; verdict: string } | null = null;
 
-  setYLabel(label: string): void {
-    if (label !== this.yLabel) { this.yLabel = label; this.schedule(); }
+  /** The y axis's label, and what it means on hover ('' for none). */
+  setYLabel(label: string, hint = ''): void {
+    if (label !== this.yLabel || hint !== this.yHint) { this.yLabel = label; this.yHint = hint; this.schedule(); }
   }
 
   clear(): void {
@@ -125,8 +127,12 @@ export class ScoreChart {
       svg.append('text').attr('x', M.left - 4).attr('y', bottom + FAIL_STRIP / 2 + 3).attr('text-anchor', 'end').attr('font-size', 9).attr('fill', RED).text('failed');
     }
     svg.append('text').attr('x', (M.left + W - M.right) / 2).attr('y', H - 6).attr('text-anchor', 'middle').attr('fill', '#1d2430').text('trial');
-    svg.append('text').attr('transform', `translate(13,${(M.top + H - M.bottom) / 2}) rotate(-90)`).attr('text-anchor', 'middle')
+    const yText = svg.append('text').attr('transform', `translate(13,${(M.top + H - M.bottom) / 2}) rotate(-90)`).attr('text-anchor', 'middle')
       .attr('fill', '#1d2430').text(this.yLabel);
+    if (this.yHint) yText.append('title').text(this.yHint);
+    // A label longer than the chart's height would be cut at its ends: squeeze it to fit instead.
+    const room = H - 8, len = (yText.node() as SVGTextElement).getComputedTextLength?.() ?? 0;
+    if (len > room) yText.attr('textLength', room).attr('lengthAdjust', 'spacingAndGlyphs');
     if (this.runs.length === 0) {
       svg.append('text').attr('x', (M.left + W - M.right) / 2).attr('y', (M.top + H - M.bottom) / 2).attr('text-anchor', 'middle')
         .attr('fill', '#8a909c').text('Start an optimisation to see the scores climb');
