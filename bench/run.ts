@@ -7,6 +7,7 @@ import { exportSpeed, loopPhase } from './export-speed.ts';
 import { shardSpeed } from './shard-speed.ts';
 import { raceReplay } from './race-replay.ts';
 import { workerScaling } from './worker-scaling.ts';
+import { virtualScaling } from './virtual-scaling.ts';
 
 const which = process.argv[2] ?? 'all';
 const out: Record<string, unknown> = { node: process.version, date: new Date().toISOString() };
@@ -28,6 +29,8 @@ if (which === 'ensemble-se') out.ensemble = { standardErrorOfShippedGaits: gaitS
 if (which === 'ensemble-m') out.ensembleCostByMembers = await costByMembers();
 // 1 → 2 workers for modify-and-test, batches before and after the leader rule (docs/benchmarks.md): not in 'all', 15 climbs × 3.
 if (which === 'workers') out.workerScaling = await workerScaling();
+// The same on a virtual clock: the speed-up the scheduling allows on perfect cores (docs/benchmarks.md): not in 'all'.
+if (which === 'virtual') out.virtualScaling = await virtualScaling();
 if (which === 'all' || which === 'export') {
   out.exportSpeed = await exportSpeed();
   out.exportLoopPhase = loopPhase();

@@ -93,7 +93,11 @@ interface Pending {
   result: Promise<EvalResult>;
   diffs: Promise<number[] | null>; // paired differences read (read order); null: not raced or reused
   cancel: () => void;
+  reused: boolean; // changed nothing: the incumbent's result, no work
 }
+
+/** How far past the trial being decided speculation may reach, in lookaheads (reused proposals skipped). */
+const MAX_AHEAD = 8;
 
 export async function modifyAndTest(ev: Evaluator, space: Space, start: Scored, s: ModifySettings, seed: number, run: number,
   onTrial?: (t: number, rec: TrialRecord) => void): Promise<SearchRun> {
@@ -156,20 +160,23 @@ export async function modifyAndTest(ev: Evaluator, space: Space, start: Scored, 
     // A proposal that changes nothing (a move clamped at a limit the parameter already sits on:
     // about 40 % of late proposals on Luxo) scores exactly what the incumbent scored — every
     // evaluation is deterministic — so its result is reused, not simulated again (0 steps).
-    const scoring: Promise<Scoring> = inc.result && sameBits(x, inc.x) ? Promise.resolve({ r: { ...inc.result, steps: 0 }, d: null })
+    const reused = inc.result !== null && sameBits(x, inc.x);
+    const scoring: Promise<Scoring> = reused ? Promise.resolve({ r: { ...inc.result!, steps: 0 }, d: null })
       : score(x, inc, margin, controller.signal, t);
     // Marks a discarded speculation's cancellation as expected; the awaited one still throws.
     scoring.then(() => s.signal?.removeEventListener('abort', stop), () => s.signal?.removeEventListener('abort', stop));
     const result = scoring.then((o) => o.r);
     const diffs = scoring.then((o) => o.d, () => null);
     result.catch(() => undefined); // a discarded speculation is never awaited
-    return { t, x, u, T, result, diffs, cancel: stop };
+    return { t, x, u, T, result, diffs, cancel: stop, reused };
   };
 
   let pending: Pending[] = [];
   let next = 0;
   for (let t = 0; t < s.trials; t++) {
-    while (next < s.trials && next < t + lookahead) pending.push(launch(next++, current));
+    // `lookahead` trials that need work in flight: a reused one costs nothing and holds no worker
+    // (Luxo's late proposals are about 40 % reused), so it does not count, up to a bound.
+    while (next < s.trials && next < t + MAX_AHEAD * lookahead && pending.reduce((n, q) => n + (q.reused ? 0 : 1), 0) < lookahead) pending.push(launch(next++, current));
     const p = pending.shift()!;
     const r = await p.result;
     const d = await p.diffs;
