@@ -3,7 +3,8 @@
 // t − 1. With an annealing schedule some worse changes are kept too; the best point ever seen is
 // returned. Two things make it affordable without changing a single result:
 //  - speculation: trial t's proposal and accept draw come from stream(seed, 'modify', run, t) and
-//    the current gait only, so the next `lookahead` trials are proposed and scored in parallel on
+//    the current gait only, so the next `lookahead` trials that need work (a proposal that changes
+//    nothing reuses its incumbent's result) are proposed and scored in parallel on
 //    the assumption that the earlier ones are rejected (most are); after an acceptance the
 //    speculative ones are discarded and proposed again from the new gait;
 //  - racing (race.ts): under the ensemble objective a candidate is scored in rounds of members and
