@@ -54,7 +54,7 @@ export interface ModifySettings extends StepSettings {
   trials: number;
   anneal?: AnnealSchedule; // simulated annealing when given
   objective?: ObjectiveShape; // default the single trial
-  lookahead?: number; // trials scored at once (speculation); default the evaluator's workers (+1 under 'pooled' racing). Never changes a result.
+  lookahead?: number; // trials that need work scored at once (speculation; reused proposals not counted); default the evaluator's workers (+1 under 'pooled' racing). Never changes a result.
   batches?: readonly number[]; // racing: members requested at a time, in read order (default raceBatches); never changes a result (benchmarks)
   signal?: AbortSignal;
 }
