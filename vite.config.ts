@@ -47,8 +47,22 @@ function cspMeta(): Plugin {
   };
 }
 
+/**
+ * Cross-origin isolation: with these two the page may share memory with its workers
+ * (SharedArrayBuffer), which is how a search cancels a worker's running trial once it is discarded
+ * speculation (src/search/protocol.ts, cancelFlag; 1 → 2 workers 1.73 → 1.81× on the bounder's
+ * virtual clock, docs/benchmarks.md). Everything the app loads is its own origin, so nothing needs
+ * a CORP header. A host that does not send them serves a working app whose discarded trials run
+ * to their end (same results, less speed-up).
+ */
+export const ISOLATION_HEADERS = {
+  'Cross-Origin-Opener-Policy': 'same-origin',
+  'Cross-Origin-Embedder-Policy': 'require-corp',
+};
+
 /** Headers of `vite preview` (the production build as served). */
 export const PREVIEW_HEADERS = {
+  ...ISOLATION_HEADERS,
   'Content-Security-Policy': cspText(CSP),
   'X-Content-Type-Options': 'nosniff', // a JSON file is never run as a script
   'Referrer-Policy': 'no-referrer',
@@ -59,5 +73,6 @@ export default defineConfig({
   // Source maps only when asked: WINDUP_SOURCEMAP=1 npm run build (or vite build --sourcemap).
   build: { target: 'es2022', sourcemap: process.env.WINDUP_SOURCEMAP === '1' },
   worker: { format: 'es' },
+  server: { headers: ISOLATION_HEADERS },
   preview: { headers: PREVIEW_HEADERS },
 });

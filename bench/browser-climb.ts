@@ -1,8 +1,8 @@
 // Browser benchmark, run by hand (issue 8): modify-and-test with the ensemble objective and racing
 // in the app's Web Workers, 1 worker against 2, from the same start as Node's worker_threads run,
 // checking that the climbs are bit-identical (scores, acceptances, steps). Prints the speed-up and
-// the share of the two workers' tasks that were speculation discarded, per round: one worker, two
-// with the fixed batches of the rule before the leader batches, two with the default batches,
+// the steps the two workers simulated over one worker's (speculation discarded, trials abandoned
+// part-way), per round: one worker, two with the fixed batches (1, 1, 1, 2), two with the default batches,
 // interleaved so that a machine slowing down minute to minute slows all three alike. Figures only.
 //   npx tsx bench/browser-climb.ts [--creature bounder] [--seeds 1,2] [--trials 200] [--rounds 1]
 import { readFileSync } from 'node:fs';
@@ -58,8 +58,8 @@ export async function browserClimb(name = arg('creature', 'bounder'), seeds = ar
         const key = (d: typeof one) => JSON.stringify([d.best, d.steps, d.history]);
         rows.push({ creature: name, seed, trials, round, accepted: one.history.filter((h) => h[1]).length,
           oneWorkerSeconds: +one.seconds.toFixed(2), twoWorkerSeconds: +two.seconds.toFixed(2), speedup1to2: +(one.seconds / two.seconds).toFixed(2),
-          discardedShareTwoWorkers: +(1 - one.tasks / two.tasks).toFixed(3),
-          fixedBatches: { twoWorkerSeconds: +twoFixed.seconds.toFixed(2), speedup1to2: +(one.seconds / twoFixed.seconds).toFixed(2), discardedShareTwoWorkers: +(1 - one.tasks / twoFixed.tasks).toFixed(3) },
+          workOverOneWorker: +(two.stepsRun / one.stepsRun).toFixed(4), cancelled: two.cancelled, isolated: two.isolated,
+          fixedBatches: { twoWorkerSeconds: +twoFixed.seconds.toFixed(2), speedup1to2: +(one.seconds / twoFixed.seconds).toFixed(2), workOverOneWorker: +(twoFixed.stepsRun / one.stepsRun).toFixed(4) },
           bitIdentical: { oneAndTwoWorkers: key(one) === key(two) && key(one) === key(twoFixed), webAndNode: key(one) === nodeKey } });
       }
     }

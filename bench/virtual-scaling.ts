@@ -4,7 +4,7 @@
 // message latency, the same on any machine and in every run — the bound that wall-time ratios on a
 // shared machine (worker-scaling.ts, browser-climb.ts) scatter under. One worker's makespan is its
 // steps (tests/search/virtual-pool.test.ts), so only the W-worker runs are made. `npm run bench --
-// virtual` (bounder and cheetah seeds 1, 2 and Luxo seed 1, 200 trials; about 6 minutes on one core).
+// virtual` (bounder and cheetah seeds 1, 2 and Luxo seed 1, 200 trials; about 9 minutes on one core).
 import { DEFAULT_ENSEMBLE } from '../src/search/evaluation.ts';
 import { modifyAndTest } from '../src/search/modify-and-test.ts';
 import { raceBatches } from '../src/search/race.ts';
@@ -16,11 +16,13 @@ async function virtualClimb(name: string, seed: number, trials: number, workers:
   const start = await climbStart(setup, seed);
   const job = { ...single, trial: { ...single.trial, ensemble: { ...DEFAULT_ENSEMBLE, seed: 1 } } };
   const M = DEFAULT_ENSEMBLE.members;
-  const modes = [['leaderBatches', undefined], ['fixedBatches', raceBatches('pooled', M, workers)]] as const;
+  // The default (running trials cancelled when discarded, as in Node and a cross-origin-isolated
+  // page), the same where they cannot be (a page that is not isolated), and fixed batches.
+  const modes = [['default', undefined, undefined], ['noCancel', undefined, { poll: 0 }], ['fixedBatches', raceBatches('pooled', M, workers), undefined]] as const;
   const out: Record<string, unknown> = { name, seed, trials, members: M, workers };
   let ref: { score: number; steps: number } | null = null;
-  for (const [mode, batches] of modes) {
-    const { pool, clock } = createVirtualPool(job, workers);
+  for (const [mode, batches, cancel] of modes) {
+    const { pool, clock } = createVirtualPool(job, workers, undefined, undefined, cancel);
     try {
       const run = await clock.drive(modifyAndTest(pool, space, { x: start, score: -Infinity }, {
         rule: 'random-delta', changes: 1, deltaStart: 0.5, trials, objective: { members: M, race: true, raceRule: DEFAULT_ENSEMBLE.raceRule },
@@ -33,6 +35,7 @@ async function virtualClimb(name: string, seed: number, trials: number, workers:
         speedup: +(run.steps / clock.now).toFixed(3), // one worker's makespan is run.steps
         extraWork: +((pool.stepsRun - run.steps) / run.steps).toFixed(4), // discarded speculation and members run past a drop
         idle: +((workers * clock.now - pool.stepsRun) / (workers * clock.now)).toFixed(4),
+        cancelled: pool.cancelled,
       };
     } finally {
       await pool.close();

@@ -100,7 +100,7 @@ export class Evaluation {
     return this.run(x, dt ?? this.job.trial.dt, start === null || !robust ? undefined : (s) => perturbStart(this.model, s, robust, start));
   }
 
-  private run(x: ArrayLike<number>, dt: number | undefined, onStart: ((s: State) => void) | undefined): TrialResult {
+  private run(x: ArrayLike<number>, dt: number | undefined, onStart: ((s: State) => void) | undefined, stop?: () => boolean): TrialResult {
     const { posesDeg, durations, events } = decode(this.space, x); // events too: an event-driven member is not its timed twin
     const ctrl = controllerFromDegrees(this.model, posesDeg, durations, this.job.space.interpolation === 'linear', events);
     const t = this.job.trial;
@@ -108,7 +108,7 @@ export class Evaluation {
     // The periodic objective fails a flip (a creature lying on its back repeats too), as --max-turn 90 would.
     const maxRootTurnDeg = this.tail ? Math.min(t.maxRootTurnDeg ?? FLIP_DEG, FLIP_DEG) : t.maxRootTurnDeg;
     return runTrial(this.model, ctrl, {
-      duration: t.duration, dt, state: this.state, fallGuard: t.fallGuard, maxRootTurnDeg, onStart, onCycle: this.tail?.record,
+      duration: t.duration, dt, state: this.state, fallGuard: t.fallGuard, maxRootTurnDeg, onStart, onCycle: this.tail?.record, stop,
     });
   }
 
@@ -118,16 +118,16 @@ export class Evaluation {
     return out;
   }
 
-  /** Member k of the objective, one trial (see EnsembleSettings). */
-  member(x: ArrayLike<number>, k: number): EvalResult {
+  /** Member k of the objective, one trial (see EnsembleSettings); `stop` may abandon it (runTrial). */
+  member(x: ArrayLike<number>, k: number, stop?: () => boolean): EvalResult {
     const t = this.job.trial;
+    const dt = t.dt ?? this.model.dt;
     if (t.ensemble) {
       const e = t.ensemble;
-      const dt = t.dt ?? this.model.dt;
-      return this.result(this.run(x, k % 2 === 0 ? dt : dt / e.dtDivisor, (s) => perturbStart(this.model, s, e, k)));
+      return this.result(this.run(x, k % 2 === 0 ? dt : dt / e.dtDivisor, (s) => perturbStart(this.model, s, e, k), stop));
     }
-    if (t.robust && t.robust.starts > 1) return this.result(this.trial(x, k));
-    return this.result(this.trial(x));
+    const robust = t.robust && t.robust.starts > 1 ? t.robust : undefined;
+    return this.result(this.run(x, dt, robust ? (s) => perturbStart(this.model, s, robust, k) : undefined, stop));
   }
 
   evaluate(x: ArrayLike<number>): EvalResult {

@@ -97,6 +97,15 @@ interface Pending {
   reused: boolean; // changed nothing: the incumbent's result, no work
 }
 
+/** A controller that also aborts when `parent` does; dispose() detaches it. */
+function linked(parent: AbortSignal): { signal: AbortSignal; abort: () => void; dispose: () => void } {
+  const c = new AbortController();
+  const abort = () => c.abort();
+  if (parent.aborted) c.abort();
+  else parent.addEventListener('abort', abort, { once: true });
+  return { signal: c.signal, abort: () => { parent.removeEventListener('abort', abort); c.abort(); }, dispose: () => parent.removeEventListener('abort', abort) };
+}
+
 /** How far past the trial being decided speculation may reach, in lookaheads (reused proposals skipped). */
 const MAX_AHEAD = 8;
 
@@ -131,13 +140,20 @@ export async function modifyAndTest(ev: Evaluator, space: Space, start: Scored, 
     let plan: readonly number[] = batches;
     for (let b = 0, i = 0; b < plan.length; i += plan[b++]) {
       const batch = order.slice(i, i + plan[b]);
-      const rs = await ev.evaluate(batch.map((member) => ({ x, member })), { signal, priority });
+      // Each member its own request (queued in order, side by side), read in order as it arrives:
+      // a drop cancels the rest of the batch, running ones included where the backend can.
+      const rest = linked(signal);
+      const rs = batch.map((member) => ev.evaluate([{ x, member }], { signal: rest.signal, priority }).then(([r]) => r));
+      for (const p of rs) p.catch(() => undefined); // the cancelled ones are never read
       for (let j = 0; j < batch.length; j++) {
-        seen.push({ member: batch[j], r: rs[j] });
-        d.push(pairedDifference(rs[j], batch[j], inc.members));
+        let r: EvalResult;
+        try { r = await rs[j]; } finally { if (j === batch.length - 1) rest.dispose(); }
+        seen.push({ member: batch[j], r });
+        d.push(pairedDifference(r, batch[j], inc.members));
         if (cannotBeat(rule, d, shape.members, inc.spread, margin)) {
-          // Members of the batch after this one ran but are not read: like discarded speculation,
-          // not counted, so the steps are the same whatever the batches (and the workers).
+          // Members of the batch after this one are cancelled or ran unread: like discarded
+          // speculation, not counted, so the steps are the same whatever the batches (and the workers).
+          rest.abort();
           return { r: combineMembers(seen.map((m) => m.r), shape.members), d };
         }
       }

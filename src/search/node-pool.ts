@@ -5,7 +5,7 @@ import { availableParallelism } from 'node:os';
 import { Worker } from 'node:worker_threads';
 import type { EvalJob } from './evaluation.ts';
 import { poolSize, WorkerPool, type PoolOptions, type WorkerLike } from './pool.ts';
-import type { FromWorker } from './protocol.ts';
+import { cancelFlag, type FromWorker } from './protocol.ts';
 
 const DEFAULT_WORKER = new URL('./eval.worker.node.mjs', import.meta.url);
 
@@ -13,17 +13,21 @@ export interface NodePoolOptions extends PoolOptions {
   workers?: number;
   /** Another worker entry (tests: workers that crash or hang on purpose). */
   workerUrl?: URL;
+  /** false: running tasks are never cancelled, they run to their end, ignored (benchmarks: what cancelling buys). */
+  cancel?: boolean;
 }
 
 export function createNodePool(job: EvalJob, options: NodePoolOptions = {}): WorkerPool {
   const url = options.workerUrl ?? DEFAULT_WORKER;
-  return new WorkerPool(job, () => spawnNodeWorker(url), poolSize(options.workers, availableParallelism()), options);
+  return new WorkerPool(job, () => spawnNodeWorker(url, options.cancel ?? true), poolSize(options.workers, availableParallelism()), options);
 }
 
 /** A worker_thread running `url` (a .mjs bootstrap that registers tsx), as the pool sees workers.
  *  Any exit the pool did not ask for is a death, with or without an error event before it. */
-export function spawnNodeWorker<J, T, R>(url: URL): WorkerLike<J, T, R> {
+export function spawnNodeWorker<J, T, R>(url: URL, cancellable = true): WorkerLike<J, T, R> {
   const w = new Worker(url);
+  const flag = cancellable ? cancelFlag() : null; // shared memory is always there in Node
+  if (flag) w.postMessage({ type: 'cancel-flag', flag: flag.flag });
   let dead = false;
   const die = (listener: (why: string) => void) => (why: string) => {
     if (dead) return;
@@ -42,5 +46,6 @@ export function spawnNodeWorker<J, T, R>(url: URL): WorkerLike<J, T, R> {
       dead = true;
       void w.terminate();
     },
+    ...(flag ? { cancel: flag.cancel } : {}),
   };
 }

@@ -18,6 +18,12 @@ export interface WorkerLike<J = EvalJob, T = MemberTask, R = EvalResult> {
   /** Called once if the worker dies (crash, exit, load error), with why. */
   onDeath(listener: (why: string) => void): void;
   terminate(): void;
+  /**
+   * Asks the worker to abandon task `id` if it is still running it (a discarded speculation): it
+   * answers 'cancelled' or, if it finished first, the result. A backend that cannot reach a busy
+   * worker leaves this out and the task runs to its end, ignored; results are the same either way.
+   */
+  cancel?(id: number): void;
 }
 
 interface Task<T, R> {
@@ -78,8 +84,13 @@ export class TaskPool<J, T, R> {
   private busy = 0;
   private lastChange = 0;
 
+  /** Running tasks abandoned on request (their batch was cancelled) before they finished. */
+  cancelled = 0;
+
   /** Every result a worker returns, whether or not its batch is still wanted (accounting only). */
   protected resultSeen(_r: R): void {}
+  /** Steps a worker ran of a task it then abandoned (accounting only). */
+  protected cancelledSeen(_steps: number): void {}
 
   private setBusy(delta: number): void {
     const now = performance.now();
@@ -150,6 +161,11 @@ export class TaskPool<J, T, R> {
       if (task && m.type === 'result' && m.id === task.id) {
         this.resultSeen(m.result);
         task.done(m.result);
+      }
+      else if (task && m.type === 'cancelled' && m.id === task.id) {
+        this.cancelled++;
+        this.cancelledSeen(m.steps);
+        task.done(this.failed('cancelled', task.x)); // its batch was cancelled: nobody reads it
       }
       else if (task && m.type === 'error') task.done(this.failed(`error in the worker: ${m.message}`, task.x));
       else if (task) task.done(this.failed(`the worker answered task ${m.type === 'result' ? m.id : '?'} instead of ${task.id}`, task.x));
@@ -242,11 +258,13 @@ export class TaskPool<J, T, R> {
         }
       } }));
       const abort = () => {
-        // Drop this batch's queued points; points already running finish and are ignored.
+        // Drop this batch's queued points and ask the workers running the others to abandon them
+        // (a backend that cannot lets them finish, ignored).
         for (const t of mine) {
           const q = this.queue.indexOf(t);
           if (q >= 0) this.queue.splice(q, 1);
           t.done = () => {};
+          if (q < 0) for (const slot of this.slots) if (slot.task === t) slot.worker.cancel?.(t.id);
         }
         reject(abortError());
       };
@@ -295,6 +313,9 @@ export class WorkerPool extends TaskPool<EvalJob, MemberTask, EvalResult> implem
 
   protected override resultSeen(r: EvalResult): void {
     this.stepsRun += r.steps;
+  }
+  protected override cancelledSeen(steps: number): void {
+    this.stepsRun += steps;
   }
 
   evaluate(tasks: readonly EvalTask[], options: EvaluateOptions = {}): Promise<EvalResult[]> {

@@ -72,18 +72,17 @@ export function raceBatches(rule: RaceRule, members: number, workers = 1): numbe
 
 /**
  * The batches of a candidate that leads the incumbent on its first member (d_1 > margin), or null
- * to keep raceBatches: 'pooled' with W ≥ 2 requests the rest W at a time. Such a candidate is
- * often accepted (bounder, 200 trials on the raced path: 16 of the 37 that led on seed 1, 26 of 29 on
- * seed 2; docs/synthesis.md), and an
+ * to keep raceBatches: 'pooled' with W ≥ 2 requests all the rest at once (the pool runs W at a
+ * time, ahead of later trials; a drop cancels the rest, running ones included where the backend
+ * can: WorkerPool.cancel). Such a candidate is often accepted (bounder, 200 trials on the raced
+ * path: 16 of the 37 that led on seed 1, 26 of 29 on seed 2; docs/synthesis.md), and an
  * acceptance is the serial part of a speculative climb: everything launched behind it is
  * discarded, so its members are better run side by side than one at a time beside speculation.
  * A decision on what is already read, so it changes what runs, never a result.
  */
 export function leaderBatches(rule: RaceRule, members: number, workers = 1): number[] | null {
   if (workers <= 1 || rule !== 'pooled' || members < 2) return null;
-  const out = [1];
-  for (let left = members - 1; left > 0; left -= workers) out.push(Math.min(workers, left));
-  return out;
+  return [1, members - 1];
 }
 
 export const Z95 = 1.6449;

@@ -4,6 +4,6 @@ export { createState, resetState, copyState, type State } from './state.ts';
 export { compileGait, controllerFromDegrees, makeController, updateTargets, advanceController, contactRange, EVENT_NONE, EVENT_TOUCHDOWN, EVENT_LIFTOFF, type Controller } from './controller.ts';
 export { updateKinematics } from './kinematics.ts';
 export { forward, integrate, step } from './step.ts';
-export { runTrial, type TrialOptions, type TrialResult } from './trial.ts';
+export { runTrial, TrialCancelled, type TrialOptions, type TrialResult } from './trial.ts';
 export { centreOfMass, centreOfMassVelocity, kineticEnergy, potentialEnergy, angularMomentumAboutCom } from './metrics.ts';
 export { hashState } from './hash.ts';

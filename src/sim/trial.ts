@@ -1,6 +1,7 @@
 // A trial (paper §3): the creature starts at rest in its initial pose, the gait drives it for
 // `duration` seconds, and the run is scored. A simulation that blows up ends early with
-// `failed: true` and a reason; it never throws into a search. Nor does a trial it cannot run (a
+// `failed: true` and a reason; it never throws into a search (only TrialCancelled, when its caller's
+// `stop` asks). Nor does a trial it cannot run (a
 // time step below MIN_DT, more than MAX_TRIAL_STEPS steps or MAX_TRIAL_SECONDS, a duration that
 // is not a number ≥ 0): it fails at once, with the reason, whatever the caller skipped validating.
 import { MAX_STATES_PER_STEP, MAX_TRIAL_SECONDS, MAX_TRIAL_STEPS, MIN_DT } from '../limits.ts';
@@ -32,6 +33,16 @@ export interface TrialOptions {
   onStart?: (s: State) => void;
   /** Called after each step in which the pose graph wrapped back to state 0: a Poincaré sample (q, q̇ as integrated; kinematics not updated). */
   onCycle?: (s: State) => void;
+  /** Polled every STOP_POLL_STEPS (256) steps: once it returns true the trial is abandoned and runTrial throws TrialCancelled (a worker dropping a discarded speculation). */
+  stop?: () => boolean;
+}
+
+/** Thrown by runTrial when its `stop` said so: the only thing it throws, and only when asked. */
+export class TrialCancelled extends Error {
+  constructor(readonly steps: number) {
+    super(`cancelled after ${steps} steps`);
+    this.name = 'TrialCancelled';
+  }
 }
 
 export interface TrialResult {
@@ -50,6 +61,8 @@ export interface TrialResult {
 // longer than that to overflow, and the checks then cost under 1 % of a step.
 const CHECK_EVERY = 16; // both powers of two (the loop masks with them)
 const ENERGY_EVERY = 256;
+/** Steps between a trial's looks at its `stop` (with the energy check). */
+export const STOP_POLL_STEPS = ENERGY_EVERY;
 
 export function runTrial(model: Model, ctrl: Controller | null, options: TrialOptions = {}): TrialResult {
   const duration = options.duration ?? 4;
@@ -60,6 +73,7 @@ export function runTrial(model: Model, ctrl: Controller | null, options: TrialOp
   const maxE = (options.maxSpecificEnergy ?? 200) * model.totalMass;
   const onSample = options.onSample;
   const onCycle = options.onCycle;
+  const stop = options.stop;
   const s = options.state ?? createState(model);
   resetState(model, s);
   options.onStart?.(s);
@@ -105,6 +119,7 @@ export function runTrial(model: Model, ctrl: Controller | null, options: TrialOp
     if (((k + 1) & (CHECK_EVERY - 1)) === 0 || k + 1 === nSteps) { // powers of two: a mask, not a division
       reason = checkFinite(model, s);
       if (!reason && (((k + 1) & (ENERGY_EVERY - 1)) === 0 || k + 1 === nSteps)) {
+        if (stop !== undefined && stop()) throw new TrialCancelled(s.steps);
         reason = checkEnergy(model, s, maxE);
         if (!reason) {
           centreOfMass(model, s, com); // checkEnergy brought the kinematics up to date

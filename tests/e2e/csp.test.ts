@@ -107,7 +107,7 @@ describe('the production build', () => {
     }
   });
 
-  it('vite preview sends the policy (with frame-ancestors) on every response', async () => {
+  it('vite preview sends the policy (with frame-ancestors) and cross-origin isolation on every response', async () => {
     const policy = cspText(CSP);
     expect(policy).toContain("frame-ancestors 'none'");
     const worker = (await files(path.join(outDir, 'assets'))).find((f) => /eval\.worker/.test(f))!;
@@ -116,6 +116,9 @@ describe('the production build', () => {
       expect(r.status).toBe(200);
       expect(r.headers.get('content-security-policy')).toBe(policy);
       expect(r.headers.get('x-content-type-options')).toBe('nosniff');
+      // Cross-origin isolation, for the shared cancel flag of the search's workers (src/search/protocol.ts).
+      expect(r.headers.get('cross-origin-opener-policy')).toBe('same-origin');
+      expect(r.headers.get('cross-origin-embedder-policy')).toBe('require-corp');
     }
   });
 });

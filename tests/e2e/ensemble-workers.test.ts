@@ -48,7 +48,7 @@ describe('ensemble members in Chromium', () => {
 });
 
 describe('a raced climb in Chromium', () => {
-  it('modify-and-test with the ensemble objective is bit-identical in 1 and 2 Web Workers and in this thread', async () => {
+  it('modify-and-test with the ensemble objective is bit-identical in 1 and 2 Web Workers and in this thread, and two workers cancel discarded trials', async () => {
     const creature = JSON.parse(readFileSync('public/creatures/luxo.json', 'utf8'));
     const job: EvalJob = { creature, space: { nState: 3, interpolation: 'hold', duration: 0.12, timing: 'fixed' },
       trial: { duration: 1, metric: 'distance', fallGuard: false, ensemble: { ...DEFAULT_ENSEMBLE, seed: 3 } } };
@@ -69,5 +69,10 @@ describe('a raced climb in Chromium', () => {
     const want = { best: inline.best.score, steps: inline.steps, history: inline.history.map((h) => [h.score, h.accepted, h.steps]) };
     expect(inline.history.some((h) => h.raced)).toBe(true); // racing dropped some, so the members were read one by one
     for (const got of [one, two]) expect({ best: got.best, steps: got.steps, history: got.history }).toEqual(want);
+    // The page is cross-origin isolated (vite.config.ts), so two workers abandon running trials that
+    // became discarded speculation; one worker never speculates.
+    expect(two.isolated).toBe(true);
+    expect(one.cancelled).toBe(0);
+    expect(two.cancelled).toBeGreaterThan(0);
   }, 180_000);
 });

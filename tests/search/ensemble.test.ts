@@ -96,11 +96,14 @@ describe('speculative, raced modify-and-test', () => {
     if (raceRule === 'pooled') expect(one).toBeGreaterThan(0); // … some on one member, with the pooled spread
   }, 240_000);
 
-  it("a candidate leading on its first member gets its other members side by side, and the climb is unchanged", async () => {
+  it("a candidate leading on its first member gets all its other members at once, and the climb is unchanged", async () => {
     const inline = createInlineEvaluator(job);
-    const batches: number[][] = []; // members requested per call, as the two-worker climb asked for them
+    // Members requested together (one call each, in the same synchronous turn), as the two-worker climb asked for them.
+    const batches: number[][] = [];
+    let open = false;
     const two: Evaluator = { workers: 2, close: () => inline.close(), evaluate: (tasks, o) => {
-      batches.push(tasks.map((t) => (t instanceof Float64Array ? -1 : t.member)));
+      if (!open) { open = true; batches.push([]); queueMicrotask(() => { open = false; }); }
+      batches[batches.length - 1].push(...tasks.map((t) => (t instanceof Float64Array ? -1 : t.member)));
       return inline.evaluate(tasks, o);
     } };
     const s = settings({ trials: 30, lookahead: 1, objective: { members: 4, race: true, raceRule: 'pooled' } });
@@ -108,8 +111,8 @@ describe('speculative, raced modify-and-test', () => {
     const r = await modifyAndTest(two, space, { x: points[0], score: 0 }, s, 5, 0);
     expect(r.history).toEqual(ref.history);
     expect(r.steps).toBe(ref.steps);
-    // raceBatches('pooled', 4, 2) is [1, 1, 2]: members 2 and 1 together only after a lead on member 0.
-    expect(batches.some((b) => b.length === 2 && b[0] === 2 && b[1] === 1)).toBe(true);
+    // raceBatches('pooled', 4, 2) is [1, 1, 2]; leaderBatches [1, 3]: members 2, 1 and 3 together only after a lead on member 0.
+    expect(batches.some((b) => b.length === 3 && b[0] === 2 && b[1] === 1 && b[2] === 3)).toBe(true);
     expect(batches.some((b) => b.length === 1 && b[0] === 2)).toBe(true); // … and singly after no lead
   });
 

@@ -51,6 +51,31 @@ describe('evaluator backends', () => {
     }
   });
 
+  it('a cancelled batch stops its running trial at its next poll: the worker is free at once, and the next results are unchanged', async () => {
+    const long: EvalJob = { ...job, trial: { ...job.trial, duration: 300 } }; // 3 M steps: about a second or more of work
+    const pool = createNodePool(long, { workers: 1 });
+    try {
+      // Cancel 0.3 s after asking: a task still queued (the worker starting up) is only dropped, so try again.
+      for (let attempt = 0; attempt < 10 && pool.cancelled === 0; attempt++) {
+        const controller = new AbortController();
+        const p = pool.evaluate([{ x: points[0], member: 0 }], { signal: controller.signal });
+        await new Promise((r) => setTimeout(r, 300));
+        controller.abort();
+        await expect(p).rejects.toThrow('cancelled');
+        for (let k = 0; k < 100 && pool.completed === 0; k++) await new Promise((r) => setTimeout(r, 20)); // the worker's answer, if it had the task
+      }
+      expect(pool.cancelled).toBe(1);
+      const ran = pool.stepsRun; // the abandoned trial's steps
+      expect(ran).toBeGreaterThan(0);
+      expect(ran).toBeLessThan(3_000_000);
+      expect(ran % 256).toBe(0); // it stopped at a poll
+      const [next] = await pool.evaluate([{ x: points[2], member: 0 }]);
+      expect(next).toEqual((await createInlineEvaluator(long).evaluate([{ x: points[2], member: 0 }]))[0]);
+    } finally {
+      await pool.close();
+    }
+  }, 120_000);
+
   it('a worker that dies is replaced and its trial retried once; one that always dies is reported failed; the rest go on', async () => {
     process.env.WINDUP_CRASH_ONCE_FLAG = flag;
     rmSync(flag, { force: true });

@@ -28,8 +28,8 @@ describe('racing rounds and bound', () => {
     for (const m of [1, 2, 3, 8, 256]) for (const r of ['paired', 'pooled'] as const) for (const w of [1, 2, 8])
       expect(raceBatches(r, m, w).reduce((a, b) => a + b, 0)).toBe(m);
     // A candidate leading on its first member: the rest W at a time ('pooled', W ≥ 2 only).
-    expect(leaderBatches('pooled', 5, 2)).toEqual([1, 2, 2]);
-    expect(leaderBatches('pooled', 8, 3)).toEqual([1, 3, 3, 1]);
+    expect(leaderBatches('pooled', 5, 2)).toEqual([1, 4]);
+    expect(leaderBatches('pooled', 8, 3)).toEqual([1, 7]);
     expect(leaderBatches('pooled', 5, 1)).toBeNull();
     expect(leaderBatches('paired', 5, 2)).toBeNull();
     for (const m of [2, 3, 8, 256]) for (const w of [2, 3, 8]) expect(leaderBatches('pooled', m, w)!.reduce((a, b) => a + b, 0)).toBe(m);

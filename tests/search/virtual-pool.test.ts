@@ -15,21 +15,21 @@ const job: EvalJob = { creature: luxo, space: spaceSpec, trial: { duration: 0.6,
 const start = { x: randomPoint(space, stream(4, 'random', 0)), score: 0 };
 const s: ModifySettings = { rule: 'random-delta', changes: 1, deltaStart: 0.5, trials: 24, objective: { members: DEFAULT_ENSEMBLE.members, race: true, raceRule: 'pooled' } };
 
-async function virtualRun(workers: number) {
-  const { pool, clock } = createVirtualPool(job, workers);
+async function virtualRun(workers: number, cancel?: { poll: number }) {
+  const { pool, clock } = createVirtualPool(job, workers, undefined, undefined, cancel);
   try {
     const run = await clock.drive(modifyAndTest(pool, space, start, s, 5, 0));
-    return { run, makespan: clock.now, stepsRun: pool.stepsRun };
+    return { run, makespan: clock.now, stepsRun: pool.stepsRun, cancelled: pool.cancelled };
   } finally {
     await pool.close();
   }
 }
 
 describe('the virtual-clock pool (bench: the speed-up the scheduling allows on perfect cores)', () => {
-  it('gives the real results; one worker is busy the whole time; two are never faster than half the work', async () => {
+  it('gives the real results; one worker is busy the whole time; two are never faster than half the work, and cancelling running trials saves work', async () => {
     const ref = await modifyAndTest(createInlineEvaluator(job), space, start, s, 5, 0);
-    const one = await virtualRun(1), two = await virtualRun(2);
-    for (const v of [one, two]) {
+    const one = await virtualRun(1), two = await virtualRun(2), uncancelled = await virtualRun(2, { poll: 0 });
+    for (const v of [one, two, uncancelled]) {
       expect(v.run.history).toEqual(ref.history);
       expect(v.run.best).toEqual(ref.best);
       expect(v.run.steps).toBe(ref.steps);
@@ -40,5 +40,9 @@ describe('the virtual-clock pool (bench: the speed-up the scheduling allows on p
     expect(2 * two.makespan).toBeGreaterThanOrEqual(two.stepsRun); // two workers cannot do more than their time allows
     expect(two.makespan).toBeLessThan(one.makespan);
     expect((await virtualRun(2)).makespan).toBe(two.makespan); // the clock is deterministic
+    // Workers that can abandon a running trial (discarded speculation, members past a drop) do less.
+    expect(uncancelled.cancelled).toBe(0);
+    expect(two.cancelled).toBeGreaterThan(0);
+    expect(two.stepsRun).toBeLessThan(uncancelled.stepsRun);
   }, 120_000);
 });

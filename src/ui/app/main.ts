@@ -227,6 +227,9 @@ export interface ClimbDigest {
   steps: number;
   history: [number, boolean, number][]; // per trial: score, accepted, steps
   tasks: number; // member trials the workers ran (discarded speculation included)
+  stepsRun: number; // steps the workers simulated (discarded speculation and abandoned trials included)
+  cancelled: number; // of those, abandoned while running (only on a cross-origin-isolated page)
+  isolated: boolean; // the page may share memory with its workers (crossOriginIsolated)
 }
 
 window.windupTest = {
@@ -235,10 +238,11 @@ window.windupTest = {
     try {
       const x = Float64Array.from(start);
       for (let i = 0; i < 3; i++) await pool.evaluate([x]); // every worker loaded and warm
-      const before = pool.completed, t0 = performance.now();
+      const before = pool.completed, stepsBefore = pool.stepsRun, t0 = performance.now();
       const run = await modifyAndTest(pool, makeSpace(compile(job.creature), job.space), { x, score: -Infinity }, settings, seed, 0);
       return { seconds: (performance.now() - t0) / 1000, best: run.best.score, steps: run.steps,
-        history: run.history.map((h) => [h.score, h.accepted, h.steps]), tasks: pool.completed - before };
+        history: run.history.map((h) => [h.score, h.accepted, h.steps]), tasks: pool.completed - before, stepsRun: pool.stepsRun - stepsBefore, cancelled: pool.cancelled,
+        isolated: globalThis.crossOriginIsolated === true };
     } finally {
       await pool.close();
     }
