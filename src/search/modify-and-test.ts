@@ -97,15 +97,6 @@ interface Pending {
   reused: boolean; // changed nothing: the incumbent's result, no work
 }
 
-/** A controller that also aborts when `parent` does; dispose() detaches it. */
-function linked(parent: AbortSignal): { signal: AbortSignal; abort: () => void; dispose: () => void } {
-  const c = new AbortController();
-  const abort = () => c.abort();
-  if (parent.aborted) c.abort();
-  else parent.addEventListener('abort', abort, { once: true });
-  return { signal: c.signal, abort: () => { parent.removeEventListener('abort', abort); c.abort(); }, dispose: () => parent.removeEventListener('abort', abort) };
-}
-
 /** How far past the trial being decided speculation may reach, in lookaheads (reused proposals skipped). */
 const MAX_AHEAD = 8;
 
@@ -142,12 +133,12 @@ export async function modifyAndTest(ev: Evaluator, space: Space, start: Scored, 
       const batch = order.slice(i, i + plan[b]);
       // Each member its own request (queued in order, side by side), read in order as it arrives:
       // a drop cancels the rest of the batch, running ones included where the backend can.
-      const rest = linked(signal);
-      const rs = batch.map((member) => ev.evaluate([{ x, member }], { signal: rest.signal, priority }).then(([r]) => r));
+      const rest = new AbortController();
+      const both = AbortSignal.any([signal, rest.signal]);
+      const rs = batch.map((member) => ev.evaluate([{ x, member }], { signal: both, priority }).then(([r]) => r));
       for (const p of rs) p.catch(() => undefined); // the cancelled ones are never read
       for (let j = 0; j < batch.length; j++) {
-        let r: EvalResult;
-        try { r = await rs[j]; } finally { if (j === batch.length - 1) rest.dispose(); }
+        const r = await rs[j];
         seen.push({ member: batch[j], r });
         d.push(pairedDifference(r, batch[j], inc.members));
         if (cannotBeat(rule, d, shape.members, inc.spread, margin)) {
