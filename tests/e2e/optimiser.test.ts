@@ -155,6 +155,26 @@ describe('optimiser in Chromium', () => {
     }
   }, 90_000);
 
+  it('an empty chart says where the search is, and that a search stopped during the random gaits drew nothing', async () => {
+    const app = await openApp(env.browser(), env.url());
+    try {
+      const { page } = app;
+      const empty = () => page.getByTestId('score-chart-empty').textContent();
+      await page.waitForFunction(() => document.querySelector('[data-testid="score-chart-empty"]') !== null);
+      expect(await empty()).toBe('Start an optimisation to see the scores climb');
+      await page.locator('#opt-random').fill('2000');
+      await page.getByTestId('optimise-start').click();
+      await untilStatus(page, /^random gaits: [1-9]/);
+      await page.waitForFunction(() => /^Random gaits first/.test(document.querySelector('[data-testid="score-chart-empty"]')?.textContent ?? ''));
+      await page.getByTestId('optimise-stop').click();
+      await untilStatus(page, /^Stopped/);
+      await page.waitForFunction(() => /^Stopped during the random gaits: no improving trials to draw$/.test(document.querySelector('[data-testid="score-chart-empty"]')?.textContent ?? ''));
+      expect(app.problems).toEqual([]);
+    } finally {
+      await app.close();
+    }
+  }, 90_000);
+
   it('no stale status at a new start; paused time is left out of trials/s and the ETA (bug 10); N = 0 is refused clearly (bug 12)', async () => {
     const app = await openApp(env.browser(), env.url());
     try {

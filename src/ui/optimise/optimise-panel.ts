@@ -184,6 +184,8 @@ class OptimisePanel {
     this.chart.setYLabel(s.trial.metric === 'distance' ? `${label} (m)` : label,
       s.trial.periodic ? `${score} × repeat weight (1 for a gait that repeats its last cycles, less the further it is from repeating)` : '');
     this.chart.setFinal(null);
+    this.chart.setEmptyText(fromEditor ? 'Scoring the editor’s gait; improving trials next'
+      : 'Random gaits first (the gallery); improving trials next');
     const sp = makeSpace(compile(creature), s.space);
     const key = creatureKey(creature);
     const me: Search = { key, name: creature.name, abort: new AbortController(), why: null };
@@ -214,6 +216,8 @@ class OptimisePanel {
       if (robustOnly) await this.pickRobust(run);
       this.showVerdict(res, checks.signal, res.trust);
     } catch (e) {
+      // Ended before modify-and-test drew a trial: an empty chart says so rather than "Start …".
+      if (status.charted === 0) this.chart.setEmptyText(`${(e as Error).name === 'AbortError' ? 'Stopped' : 'Failed'} ${status.phase === 'random gaits' ? 'during the random gaits' : 'before the first trial'}: no improving trials to draw`);
       this.chart.flush();
       if ((e as Error).name === 'AbortError') {
         status.stopped(me.why, me.name);

@@ -22,6 +22,8 @@ const MAX_RUNS = 6;
 const MIN_REDRAW_MS = 200;
 const VERDICT_COLOURS: Record<string, string> = { robust: '#1e6b3a', 'knife-edge': '#8a5a00', chaotic: '#8a1c4a', fell: '#8a1c12' };
 
+const EMPTY_TEXT = 'Start an optimisation to see the scores climb';
+
 export class ScoreChart {
   readonly svg: SVGSVGElement;
   private runs: ChartRun[] = [];
@@ -71,9 +73,17 @@ export class ScoreChart {
     if (label !== this.yLabel || hint !== this.yHint) { this.yLabel = label; this.yHint = hint; this.schedule(); }
   }
 
+  /** What an empty chart says (no run drawn yet): where the search is, or why it drew nothing. */
+  setEmptyText(text: string): void {
+    if (text !== this.emptyText) { this.emptyText = text; this.schedule(); }
+  }
+
+  private emptyText = EMPTY_TEXT;
+
   clear(): void {
     this.runs = [];
     this.final = null;
+    this.emptyText = EMPTY_TEXT;
     this.svg.setAttribute('data-points', '0');
     this.schedule();
   }
@@ -135,7 +145,7 @@ export class ScoreChart {
     if (len > room) yText.attr('textLength', room).attr('lengthAdjust', 'spacingAndGlyphs');
     if (this.runs.length === 0) {
       svg.append('text').attr('x', (M.left + W - M.right) / 2).attr('y', (M.top + H - M.bottom) / 2).attr('text-anchor', 'middle')
-        .attr('fill', '#8a909c').text('Start an optimisation to see the scores climb');
+        .attr('fill', '#8a909c').attr('data-testid', 'score-chart-empty').text(this.emptyText);
       return;
     }
     const line = d3.line<number>().x((_, i) => x(i + 1)).y((v) => y(v)).defined((v) => Number.isFinite(v));
