@@ -8,10 +8,13 @@ import { shardSpeed } from './shard-speed.ts';
 import { raceReplay } from './race-replay.ts';
 import { workerScaling } from './worker-scaling.ts';
 import { virtualScaling } from './virtual-scaling.ts';
+import { peerMujoco } from './peer-mujoco.ts';
 
 const which = process.argv[2] ?? 'all';
 const out: Record<string, unknown> = { node: process.version, date: new Date().toISOString() };
 if (which === 'all' || which === 'speed') out.simSpeed = simSpeed();
+// Against MuJoCo's WebAssembly build on the same creatures, alternated in this process: the ratio is the figure.
+if (which === 'all' || which === 'peers') out.peerMujoco = await peerMujoco();
 if (which === 'all' || which === 'dt') out.dtStudy = dtStudy();
 if (which === 'all' || which === 'search' || which === 'search-quick') out.searchSpeed = await searchSpeed(which !== 'search-quick');
 if (which === 'all' || which === 'ensemble' || which === 'ensemble-quick') {
