@@ -1,7 +1,8 @@
 // The page's layout (issue 10, item 6): at 1280 × 720 the optimiser's score chart stays above the
 // fold with the Optimise tab open, even after a search has filled the gallery; at 1440 × 900 the
 // page uses the window's height (no empty band under it); no select cuts off its option labels in
-// any tab. Screenshots at both sizes.
+// any tab; in a narrow window (760 × 1000, 390 × 844) the page is one column and no control is cut
+// off by the window or by a scrolling box. Screenshots at every size.
 import type { Browser, Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { installHelpers, openApp, SCREENSHOTS, type App } from './helpers.ts';
@@ -66,6 +67,30 @@ async function truncatedEverywhere(page: Page): Promise<string[]> {
   return [...new Set(found)];
 }
 
+/**
+ * Visible controls that lie outside the window sideways or are cut off by an ancestor that clips
+ * (overflow other than visible): the editor's sliders squeezed out of a narrow column, say.
+ */
+function clippedControls(page: Page): Promise<string[]> {
+  return page.evaluate(() => {
+    const out: string[] = [];
+    const vw = document.documentElement.clientWidth;
+    for (const el of document.querySelectorAll<HTMLElement>('input, select, button, textarea')) {
+      if (!el.checkVisibility()) continue;
+      const r = el.getBoundingClientRect();
+      if (r.width === 0) continue;
+      const name = el.id || el.dataset.testid || el.getAttribute('aria-label') || el.textContent?.trim() || el.tagName;
+      if (r.left < -1 || r.right > vw + 1) { out.push(`${name}: ${Math.round(r.left)}…${Math.round(r.right)} px, window ${vw}`); continue; }
+      for (let p = el.parentElement; p; p = p.parentElement) {
+        if (getComputedStyle(p).overflowX === 'visible') continue;
+        const pr = p.getBoundingClientRect();
+        if (r.left < pr.left - 1 || r.right > pr.right + 1) { out.push(`${name}: cut off by .${p.className || p.tagName}`); break; }
+      }
+    }
+    return out;
+  });
+}
+
 describe('layout', () => {
   it('at 1280 × 720 the score chart is above the fold after a search; no select is truncated', async () => {
     const app = await openAt(env.browser(), env.url(), 1280, 720);
@@ -105,6 +130,33 @@ describe('layout', () => {
       expect(m.width).toBeGreaterThan(1280); // the wider window is used, not a 1280-px column in the middle
       await page.screenshot({ path: SCREENSHOTS + 'layout-1440x900.png' });
       expect(await truncatedEverywhere(page)).toEqual([]);
+      expect(app.problems).toEqual([]);
+    } finally {
+      await app.close();
+    }
+  }, 150_000);
+
+  it.each([[760, 1000], [390, 844]])('at %i × %i one column: the view, the pose graph, then the panels; no control cut off', async (width, height) => {
+    const app = await openAt(env.browser(), env.url(), width, height);
+    try {
+      const { page } = app;
+      const box = (sel: string) => page.locator(sel).first().boundingBox();
+      const stage = (await box('.stage'))!, side = (await box('.side'))!;
+      expect(side.y).toBeGreaterThanOrEqual(stage.y + stage.height); // stacked, not side by side
+      expect(side.width).toBeGreaterThan(width - 40);
+      expect((await box('[data-testid="view"]'))!.height).toBeGreaterThan(200);
+      expect(await page.evaluate(() => document.documentElement.scrollWidth)).toBeLessThanOrEqual(width);
+      await page.screenshot({ path: SCREENSHOTS + `layout-${width}x${height}.png`, fullPage: true });
+      expect(await clippedControls(page)).toEqual([]);
+      await page.locator('#panel-optimise details').evaluate((d) => ((d as HTMLDetailsElement).open = true));
+      for (const tab of await page.locator('.tabs [role="tab"]').all()) {
+        await tab.click();
+        const subs = await page.locator('.tabpanel:not([hidden]) .subtabs [role="tab"]').all();
+        for (const sub of subs.length ? subs : [null]) {
+          await sub?.click();
+          expect(await clippedControls(page)).toEqual([]);
+        }
+      }
       expect(app.problems).toEqual([]);
     } finally {
       await app.close();
