@@ -11,9 +11,11 @@ describe('the MuJoCo twin of a Windup creature', () => {
     try {
       // MuJoCo's world body is body 0, so Windup's body b is MuJoCo's body b + 1 (same depth-first
       // order for the chains; the masses are compared as sorted lists for trees).
-      const theirMasses = Array.from({ length: m.nBody }, (_, b) => twin.model.body_mass[b + 1] as number).sort();
-      expect(theirMasses).toEqual(Array.from(m.mass).sort());
+      const byValue = (a: number, b: number) => a - b;
+      const theirMasses = Array.from({ length: m.nBody }, (_, b) => twin.model.body_mass[b + 1] as number).sort(byValue);
+      expect(theirMasses).toEqual(Array.from(m.mass).sort(byValue));
       expect(twin.model.nu).toBe(m.nAct);
+      // actuator_gainprm holds mjNGAIN = 10 numbers per actuator, the first being kp.
       for (let a = 0; a < m.nAct; a++) expect(twin.model.actuator_gainprm[10 * a]).toBeCloseTo(m.kp[m.actBody[a]], 12);
       const steps = Math.round(4 / m.dt);
       const theirs = twin.run(steps, true);
