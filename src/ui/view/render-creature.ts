@@ -38,6 +38,15 @@ export interface SceneExtras {
   strobe?: readonly Float64Array[]; // earlier frames: per link x0, y0, x1, y1 in world metres
   forces?: boolean; // ground reaction arrows at touching contacts
   forceScale?: number; // m per N for the arrows, default 0.5 × the creature's size per weight
+  /** Canvas px per CSS px (≥ 1) where the page shows the canvas smaller than its pixels (a narrow
+   *  window): the distance marks' labels and spacing grow by it, so they keep their size on screen. */
+  textScale?: number;
+}
+
+/** SceneExtras.textScale for a canvas as the page shows it: its pixels per CSS pixel, 1 to 4. */
+export function textScaleOf(canvas: HTMLCanvasElement): number {
+  const w = canvas.clientWidth;
+  return w > 0 ? Math.min(4, Math.max(1, canvas.width / w)) : 1;
 }
 
 // The colours and sizes the drawn exports use too (src/export/draw-style.ts), so they look alike.
@@ -48,7 +57,7 @@ export function drawScene(ctx: CanvasRenderingContext2D, m: Model, s: State, cam
   const X = (x: number) => width / 2 + (x - cam.centreX) * cam.scale;
   const Y = (y: number) => cam.groundY - y * cam.scale;
   ctx.clearRect(0, 0, width, height);
-  drawGround(ctx, cam, width, height, X, Y);
+  drawGround(ctx, cam, width, height, X, Y, extras.textScale ?? 1);
   if (extras.strobe) drawStrobe(ctx, m, extras.strobe, cam, X, Y);
   // The ghost goes first so that it never changes the creature's own pixels (tests count them).
   if (extras.ghost) {
@@ -191,7 +200,7 @@ function drawForceKey(ctx: CanvasRenderingContext2D, k: number, weight: number, 
 }
 
 function drawGround(ctx: CanvasRenderingContext2D, cam: Camera, width: number, height: number,
-  X: (x: number) => number, Y: (y: number) => number): void {
+  X: (x: number) => number, Y: (y: number) => number, k: number): void {
   ctx.fillStyle = GROUND_FILL;
   ctx.fillRect(0, Y(0), width, height - Y(0));
   ctx.strokeStyle = GROUND_LINE;
@@ -200,19 +209,19 @@ function drawGround(ctx: CanvasRenderingContext2D, cam: Camera, width: number, h
   ctx.moveTo(0, Y(0));
   ctx.lineTo(width, Y(0));
   ctx.stroke();
-  // Distance marks every 1, 2 or 5 × 10^k metres, about 80 px apart.
-  const raw = 80 / cam.scale;
+  // Distance marks every 1, 2 or 5 × 10^n metres, about 80 px apart on screen (k canvas px per screen px).
+  const raw = (80 * k) / cam.scale;
   const pow = 10 ** Math.floor(Math.log10(raw));
   const stepM = [1, 2, 5, 10].map((f) => f * pow).find((v) => v >= raw) ?? raw;
   const left = cam.centreX - width / 2 / cam.scale;
   ctx.fillStyle = '#6b645a';
-  ctx.font = '11px system-ui, sans-serif';
+  ctx.font = `${11 * k}px system-ui, sans-serif`;
   ctx.textAlign = 'center';
   for (let x = Math.ceil(left / stepM) * stepM; X(x) < width; x += stepM) {
     ctx.beginPath();
     ctx.moveTo(X(x), Y(0));
-    ctx.lineTo(X(x), Y(0) + 6);
+    ctx.lineTo(X(x), Y(0) + 6 * k);
     ctx.stroke();
-    ctx.fillText(`${+x.toFixed(3)} m`, X(x), Y(0) + 18);
+    ctx.fillText(`${+x.toFixed(3)} m`, X(x), Y(0) + 18 * k);
   }
 }
