@@ -2,7 +2,8 @@
 // fold with the Optimise tab open, even after a search has filled the gallery; at 1440 × 900 the
 // page uses the window's height (no empty band under it); no select cuts off its option labels in
 // any tab; in a narrow window (760 × 1000, 390 × 844) the page is one column and no control is cut
-// off by the window or by a scrolling box. Screenshots at every size.
+// off by the window or by a scrolling box; the live view's force key clears the hint line and its
+// marks keep their screen size at any width. Screenshots at every size.
 import type { Browser, Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
 import { installHelpers, openApp, SCREENSHOTS, type App } from './helpers.ts';
@@ -162,4 +163,36 @@ describe('layout', () => {
       await app.close();
     }
   }, 150_000);
+  it.each([[1280, 720], [390, 844]])('at %i × %i the force key is drawn clear of the hint line, and the contact dots keep their screen size', async (width, height) => {
+    const app = await openAt(env.browser(), env.url(), width, height);
+    try {
+      const { page } = app;
+      await page.locator('#forces').check();
+      await page.waitForTimeout(300); // a few frames with the forces on (Luxo at rest at t = 0: no arrows, only the key)
+      const m = await page.evaluate(() => {
+        const c = document.querySelector<HTMLCanvasElement>('[data-testid="view"]')!;
+        const r = c.getBoundingClientRect(), k = c.width / r.width; // canvas px per CSS px
+        const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+        let keyBottom = -1, dots = 0;
+        for (let y = 0; y < c.height; y++) {
+          for (let x = 0; x < c.width; x++) {
+            const o = 4 * (y * c.width + x), rgb = (d[o] << 16) | (d[o + 1] << 8) | d[o + 2];
+            if (rgb === 0x2a9d55 && x < 0.3 * c.width) keyBottom = y; // the key's bar and label, at the left
+            if (rgb === 0x7f8c8d || rgb === 0xc0392b) dots++; // contact dots, off or on the ground
+          }
+        }
+        const hint = document.querySelector('.view-hint');
+        const hr = hint && hint.checkVisibility() ? hint.getBoundingClientRect() : null;
+        return { k, keyBottomCss: keyBottom < 0 ? -1 : r.top + keyBottom / k, hintTop: hr && hr.height > 0 ? hr.top : null, dotCssPx: dots / (k * k) / 4 };
+      });
+      expect(m.keyBottomCss).toBeGreaterThan(0); // the key is drawn
+      if (m.hintTop !== null) expect(m.keyBottomCss).toBeLessThan(m.hintTop); // and above the hint, not under it
+      // Luxo's 4 contact dots, 2.5 screen px in radius at any window width (about 20 CSS px² each;
+      // on the phone they were 1 px in radius, under 4 px² each, before they were scaled).
+      expect(m.dotCssPx).toBeGreaterThan(8);
+      expect(app.problems).toEqual([]);
+    } finally {
+      await app.close();
+    }
+  }, 60_000);
 });

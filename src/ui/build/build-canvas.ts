@@ -7,7 +7,7 @@
 // 15° angles (range handles to 5°) unless Alt is held; Delete removes the selected link or contact.
 import type { CreatureFile, Vec2 } from '../../formats/types.ts';
 import { compile, createState, updateKinematics } from '../../sim/index.ts';
-import { drawScene, fitCamera, textScaleOf, type Camera } from '../view/render-creature.ts';
+import { drawScene, fitCamera, screenScaleOf, type Camera } from '../view/render-creature.ts';
 import { linkPoses, toLocal, toWorld, type LinkPose } from './designer.ts';
 import { ARC_PX, drawLimitArc, drawRangeArc, FAULT, SELECT } from './joint-marks.ts';
 
@@ -284,7 +284,7 @@ export class BuildCanvas {
     if (this.creature) {
       const m = compile(this.creature), s = createState(m);
       updateKinematics(m, s);
-      drawScene(ctx, m, s, this.camera, { textScale: textScaleOf(this.el) });
+      drawScene(ctx, m, s, this.camera, { screenScale: screenScaleOf(this.el) });
     } else {
       ctx.clearRect(0, 0, width, height);
       ctx.fillStyle = '#ece8df';

@@ -6,7 +6,7 @@ import { VIEW_MAX_HEIGHT_PX, VIEW_MIN_HEIGHT_PX } from '../../limits.ts';
 import type { CreatureFile, GaitFile } from '../../formats/types.ts';
 import { KEY_PUSH_SPEED, NUDGE_DEG, NUDGE_LARGE_DEG, userAngle } from '../editor/editor-input.ts';
 import { centreOfMass, compile, compileGait, createState, forward, integrate, updateKinematics, type Controller, type Model, type State } from '../../sim/index.ts';
-import { drawScene, fitCamera, snapshot, textScaleOf, type Camera } from './render-creature.ts';
+import { drawScene, fitCamera, snapshot, screenScaleOf, type Camera } from './render-creature.ts';
 
 const DEG = Math.PI / 180;
 const MAX_FRAME_S = 0.05; // a stalled tab never makes the sim jump more than this per frame
@@ -32,7 +32,7 @@ export class LiveView {
   private strobeFrames: Float64Array[] = [];
   private lastStrobe = -Infinity;
   private carry = 0; // s of simulated time not yet stepped (slow motion)
-  private textScale = 1; // canvas px per CSS px, kept by followBox (the distance marks keep their size on screen)
+  private screenScale = 1; // canvas px per CSS px, kept by followBox (marks drawn at a fixed size keep it on screen)
   private last = 0;
   private drag: { x: number; y: number; px: number; py: number } | null = null;
   private readonly ctx: CanvasRenderingContext2D;
@@ -78,7 +78,7 @@ export class LiveView {
     new ResizeObserver(() => {
       const { clientWidth: w, clientHeight: h } = this.canvas;
       if (w === 0 || h === 0) return;
-      this.textScale = textScaleOf(this.canvas);
+      this.screenScale = screenScaleOf(this.canvas);
       const height = Math.round(Math.min(VIEW_MAX_HEIGHT_PX, Math.max(VIEW_MIN_HEIGHT_PX, (this.canvas.width * h) / w)));
       if (height === this.canvas.height) { this.render(); return; }
       const k = height / this.canvas.height;
@@ -158,7 +158,7 @@ export class LiveView {
     const half = this.canvas.width / 2 / cam.scale;
     if (this.com[0] > cam.centreX + half * 0.4) cam.centreX = this.com[0] - half * 0.4;
     if (this.com[0] < cam.centreX - half * 0.4) cam.centreX = this.com[0] + half * 0.4;
-    drawScene(this.ctx, m, s, cam, { ghost: this.ghostPose(), strobe: this.strobe ? this.strobeFrames : undefined, forces: this.forces, textScale: this.textScale });
+    drawScene(this.ctx, m, s, cam, { ghost: this.ghostPose(), strobe: this.strobe ? this.strobeFrames : undefined, forces: this.forces, screenScale: this.screenScale });
     if (this.drag) this.drawDrag(cam);
     this.drawKeyFocus(cam);
     this.onInfo({ t: s.t, distance: this.com[0] - this.startX, playing: this.playing });

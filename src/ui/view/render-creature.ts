@@ -39,12 +39,14 @@ export interface SceneExtras {
   forces?: boolean; // ground reaction arrows at touching contacts
   forceScale?: number; // m per N for the arrows, default 0.5 × the creature's size per weight
   /** Canvas px per CSS px (≥ 1) where the page shows the canvas smaller than its pixels (a narrow
-   *  window): the distance marks' labels and spacing grow by it, so they keep their size on screen. */
-  textScale?: number;
+   *  window): the marks drawn at a fixed size (distance labels and spacing, contact dots, joint
+   *  outlines and their smallest radius, force arrows and their key) grow by it, so they keep their
+   *  size on screen. The creature itself is drawn to the camera's scale. */
+  screenScale?: number;
 }
 
-/** SceneExtras.textScale for a canvas as the page shows it: its pixels per CSS pixel, 1 to 4. */
-export function textScaleOf(canvas: HTMLCanvasElement): number {
+/** SceneExtras.screenScale for a canvas as the page shows it: its pixels per CSS pixel, 1 to 4. */
+export function screenScaleOf(canvas: HTMLCanvasElement): number {
   const w = canvas.clientWidth;
   return w > 0 ? Math.min(4, Math.max(1, canvas.width / w)) : 1;
 }
@@ -57,7 +59,8 @@ export function drawScene(ctx: CanvasRenderingContext2D, m: Model, s: State, cam
   const X = (x: number) => width / 2 + (x - cam.centreX) * cam.scale;
   const Y = (y: number) => cam.groundY - y * cam.scale;
   ctx.clearRect(0, 0, width, height);
-  drawGround(ctx, cam, width, height, X, Y, extras.textScale ?? 1);
+  const k = extras.screenScale ?? 1;
+  drawGround(ctx, cam, width, height, X, Y, k);
   if (extras.strobe) drawStrobe(ctx, m, extras.strobe, cam, X, Y);
   // The ghost goes first so that it never changes the creature's own pixels (tests count them).
   if (extras.ghost) {
@@ -67,16 +70,16 @@ export function drawScene(ctx: CanvasRenderingContext2D, m: Model, s: State, cam
     ctx.restore();
   }
   drawLinks(ctx, m, s, cam, X, Y, LINK, FRAGILE);
-  drawJoints(ctx, m, s, cam, X, Y);
+  drawJoints(ctx, m, s, cam, X, Y, k);
   // Contact points: red while touching the ground.
   const x0 = s.q[0], y0 = s.q[1];
   for (let i = 0; i < m.nContact; i++) {
     ctx.fillStyle = s.contactOn[i] ? '#c0392b' : '#7f8c8d';
     ctx.beginPath();
-    ctx.arc(X(x0 + s.contactRx[i]), Y(y0 + s.contactRy[i]), 2.5, 0, 2 * Math.PI);
+    ctx.arc(X(x0 + s.contactRx[i]), Y(y0 + s.contactRy[i]), 2.5 * k, 0, 2 * Math.PI);
     ctx.fill();
   }
-  if (extras.forces) drawForces(ctx, m, s, cam, X, Y, extras.forceScale);
+  if (extras.forces) drawForces(ctx, m, s, cam, X, Y, extras.forceScale, k);
 }
 
 type Map1 = (v: number) => number;
@@ -114,14 +117,16 @@ function drawLinks(ctx: CanvasRenderingContext2D, m: Model, s: State, cam: Camer
   }
 }
 
-function drawJoints(ctx: CanvasRenderingContext2D, m: Model, s: State, cam: Camera, X: Map1, Y: Map1): void {
+function drawJoints(ctx: CanvasRenderingContext2D, m: Model, s: State, cam: Camera, X: Map1, Y: Map1, k: number): void {
   const x0 = s.q[0], y0 = s.q[1];
   ctx.fillStyle = '#ffffff';
   ctx.strokeStyle = OUTLINE;
-  ctx.lineWidth = 1.5;
+  ctx.lineWidth = 1.5 * k;
+  // jointRadius's floor of 3 px is a screen size: at k = 1 this is jointRadius itself.
+  const r = Math.max(jointRadius(cam.scale), 3 * k);
   for (let b = 1; b < m.nBody; b++) {
     ctx.beginPath();
-    ctx.arc(X(x0 + s.px[b]), Y(y0 + s.py[b]), jointRadius(cam.scale), 0, 2 * Math.PI);
+    ctx.arc(X(x0 + s.px[b]), Y(y0 + s.py[b]), r, 0, 2 * Math.PI);
     ctx.fill();
     ctx.stroke();
   }
@@ -157,12 +162,13 @@ function drawStrobe(ctx: CanvasRenderingContext2D, m: Model, frames: readonly Fl
   ctx.restore();
 }
 
-function drawForces(ctx: CanvasRenderingContext2D, m: Model, s: State, cam: Camera, X: Map1, Y: Map1, scale?: number): void {
+function drawForces(ctx: CanvasRenderingContext2D, m: Model, s: State, cam: Camera, X: Map1, Y: Map1, scale: number | undefined, px: number): void {
   // An arrow of the creature's weight is about 0.1 m long unless told otherwise.
   const k = scale ?? 0.1 / Math.max(1e-9, m.totalMass * m.gravity);
   ctx.save();
   ctx.strokeStyle = '#2a9d55';
-  ctx.lineWidth = 2;
+  ctx.lineWidth = 2 * px;
+  const head = 6 * px;
   for (let i = 0; i < m.nContact; i++) {
     if (!s.contactOn[i]) continue;
     const x = s.q[0] + s.contactRx[i], y = s.q[1] + s.contactRy[i];
@@ -171,32 +177,32 @@ function drawForces(ctx: CanvasRenderingContext2D, m: Model, s: State, cam: Came
     ctx.moveTo(X(x), Y(y));
     ctx.lineTo(X(ex), Y(ey));
     const a = Math.atan2(Y(ey) - Y(y), X(ex) - X(x));
-    ctx.lineTo(X(ex) - 6 * Math.cos(a - 0.4), Y(ey) - 6 * Math.sin(a - 0.4));
+    ctx.lineTo(X(ex) - head * Math.cos(a - 0.4), Y(ey) - head * Math.sin(a - 0.4));
     ctx.moveTo(X(ex), Y(ey));
-    ctx.lineTo(X(ex) - 6 * Math.cos(a + 0.4), Y(ey) - 6 * Math.sin(a + 0.4));
+    ctx.lineTo(X(ex) - head * Math.cos(a + 0.4), Y(ey) - head * Math.sin(a + 0.4));
     ctx.stroke();
   }
-  drawForceKey(ctx, k, m.totalMass * m.gravity, cam);
+  drawForceKey(ctx, k, m.totalMass * m.gravity, cam, px);
   ctx.restore();
 }
 
-/** The arrows' scale: a bar as long as an arrow of the creature's weight, labelled in newtons,
- *  in the lower left corner over the ground band. */
-function drawForceKey(ctx: CanvasRenderingContext2D, k: number, weight: number, cam: Camera): void {
+/** The arrows' scale: a bar as long as an arrow of the creature's weight, labelled in newtons, at
+ *  the left of the ground band under the distance labels (the page's hint line covers its bottom). */
+function drawForceKey(ctx: CanvasRenderingContext2D, k: number, weight: number, cam: Camera, px: number): void {
   if (!(weight > 0)) return;
-  const len = weight * k * cam.scale, x = 12, y = ctx.canvas.height - 14;
+  const len = weight * k * cam.scale, x = 12 * px, y = Math.min(cam.groundY + 40 * px, ctx.canvas.height - 14 * px);
   ctx.beginPath();
   ctx.moveTo(x, y);
   ctx.lineTo(x + len, y);
-  ctx.moveTo(x + len - 6, y - 4);
+  ctx.moveTo(x + len - 6 * px, y - 4 * px);
   ctx.lineTo(x + len, y);
-  ctx.lineTo(x + len - 6, y + 4);
+  ctx.lineTo(x + len - 6 * px, y + 4 * px);
   ctx.stroke();
   ctx.fillStyle = '#2a9d55';
-  ctx.font = '12px system-ui, sans-serif';
+  ctx.font = `${12 * px}px system-ui, sans-serif`;
   ctx.textBaseline = 'middle';
   ctx.textAlign = 'left';
-  ctx.fillText(`${weight < 10 ? weight.toFixed(2) : weight.toFixed(1)} N (its weight)`, x + len + 6, y);
+  ctx.fillText(`${weight < 10 ? weight.toFixed(2) : weight.toFixed(1)} N (its weight)`, x + len + 6 * px, y);
 }
 
 function drawGround(ctx: CanvasRenderingContext2D, cam: Camera, width: number, height: number,
