@@ -9,12 +9,15 @@ import { raceReplay } from './race-replay.ts';
 import { workerScaling } from './worker-scaling.ts';
 import { virtualScaling } from './virtual-scaling.ts';
 import { peerMujoco } from './peer-mujoco.ts';
+import { wasmKernel } from './wasm-kernel.ts';
 
 const which = process.argv[2] ?? 'all';
 const out: Record<string, unknown> = { node: process.version, date: new Date().toISOString() };
 if (which === 'all' || which === 'speed') out.simSpeed = simSpeed();
 // Against MuJoCo's WebAssembly build on the same creatures, alternated in this process: the ratio is the figure.
 if (which === 'all' || which === 'peers') out.peerMujoco = await peerMujoco();
+// The step's kinematics and dynamics compiled to WebAssembly against the TypeScript: what a WebAssembly core could gain.
+if (which === 'all' || which === 'wasm') out.wasmKernel = await wasmKernel();
 if (which === 'all' || which === 'dt') out.dtStudy = dtStudy();
 if (which === 'all' || which === 'search' || which === 'search-quick') out.searchSpeed = await searchSpeed(which !== 'search-quick');
 if (which === 'all' || which === 'ensemble' || which === 'ensemble-quick') {
