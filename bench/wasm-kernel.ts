@@ -27,8 +27,10 @@ function arrays(m: Model, s: State): Typed[] {
   return [m.parent, m.bodyGeom, s.q, s.qd, s.angle, s.cosA, s.sinA, s.ox, s.oy, s.px, s.py, s.cx, s.cy, s.v,
     m.mass, m.inertia, s.abi, s.cImpl, s.tauExp, m.contactBody, s.contactMode, s.contactRx, s.contactRy, s.contactTerms, s.qdd];
 }
-/** Indices (in arrays()) of the stages' outputs. */
-const OUTPUTS = [4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 16, 24];
+/** The stages' outputs, by name (compared bit for bit). */
+function outputs(s: State): Record<string, Float64Array> {
+  return { angle: s.angle, cosA: s.cosA, sinA: s.sinA, ox: s.ox, oy: s.oy, px: s.px, py: s.py, cx: s.cx, cy: s.cy, v: s.v, abi: s.abi, qdd: s.qdd };
+}
 
 export interface Kernel {
   run(): void; // one evaluation, one call
@@ -59,11 +61,11 @@ export function kernelFor(mod: WebAssembly.Module, m: Model, s: State): Kernel {
     loop: (reps) => ex.kinDynLoop(reps),
     mismatches(st) {
       const out: string[] = [];
-      const mine = arrays(m, st);
-      for (const i of OUTPUTS) {
-        const js = mine[i] as Float64Array;
-        const w = new Float64Array(ex.memory.buffer, addr[i], js.length);
-        for (let k = 0; k < js.length; k++) if (!Object.is(js[k], w[k])) out.push(`array ${i}[${k}]: ${js[k]} vs ${w[k]}`);
+      const mine = outputs(st), theirs = outputs(s); // s's arrays locate each output's copy in the module
+      for (const name of Object.keys(mine)) {
+        const js = mine[name];
+        const w = new Float64Array(ex.memory.buffer, addr[list.indexOf(theirs[name])], js.length);
+        for (let k = 0; k < js.length; k++) if (!Object.is(js[k], w[k])) out.push(`${name}[${k}]: ${js[k]} vs ${w[k]}`);
       }
       return out;
     },
